@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's VTK::mpi target needs MPI::MPI_C (see shared stack notes).
+project(ScanTagStudio VERSION 0.1.0 LANGUAGES C CXX DESCRIPTION "RFID-assisted semantic modelling of scanned rooms")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SCANTAG_BUILD_GUI "Build the Qt6 GUI and widgets" ON)
+option(SCANTAG_BUILD_TESTS "Build the tests" ON)
+
+include(cmake/ScanTagDeps.cmake)
+
+enable_testing()
+add_subdirectory(core)
+add_subdirectory(app)
+if(SCANTAG_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(resources)
+endif()
+if(SCANTAG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+include(installer/Packaging.cmake)

@@ -1,0 +1,5 @@
+add_subdirectory(cli)
+add_subdirectory(sim)
+if(SCANTAG_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

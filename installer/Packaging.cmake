@@ -1,0 +1,10 @@
+# CPack: a DEB of the app (and a TGZ). Dependencies come from shlibdeps.
+set(CPACK_PACKAGE_NAME "scantag-studio")
+set(CPACK_PACKAGE_VENDOR "ScanTag Studio")
+set(CPACK_PACKAGE_CONTACT "ScanTag Studio developers <dev@scantag.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR "DEB;TGZ")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+include(CPack)
