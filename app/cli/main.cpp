@@ -1,8 +1,50 @@
+// scantag-cli: the headless front end. It only parses arguments and dispatches; the work is in core.
+#include "Commands.h"
+
 #include <CLI/CLI.hpp>
+
+#include <exception>
 #include <iostream>
+
 int main(int argc, char** argv) {
-    CLI::App app{"ScanTag Studio command line"};
+    CLI::App app{"ScanTag Studio command line: the same pipeline as the GUI, for batch work and tests"};
     app.set_version_flag("--version", std::string("scantag-cli ") + SCANTAG_VERSION);
-    CLI11_PARSE(app, argc, argv);
-    return 0;
+    app.require_subcommand(1);
+
+    std::vector<std::string> infoFiles;
+    auto* info = app.add_subcommand("info", "Print a JSON summary of scan files, one object per line");
+    info->add_option("files", infoFiles, "Scan files (PLY, PTX)")->required();
+
+    scantag::cli::RunOptions run;
+    auto* runCmd = app.add_subcommand("run", "Run the pipeline (import, register, ...) and write DIR/model.json");
+    runCmd->add_option("scans", run.scans, "Scan files; the first is the reference (UCS)")->required();
+    runCmd->add_option("--picks", run.picks, "Target picks CSV (target,scan,x_m,y_m,z_m)");
+    runCmd->add_option("--tags", run.tags, "RFID tag table CSV (canonical header)");
+    runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
+    runCmd->add_option("--out", run.outDir, "Output folder")->required();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    }
+
+    try {
+        if (*info) return scantag::cli::runInfo(infoFiles);
+        if (*runCmd) return scantag::cli::runPipeline(run);
+    } catch (const std::bad_alloc&) {
+        scantag::cli::printError("scantag-cli: out of memory");
+        return 1;
+    } catch (const std::exception& e) {
+        scantag::cli::printError(std::string("scantag-cli: internal error: ") + e.what());
+        return 1;
+    }
+    return 2;
 }

@@ -1,0 +1,25 @@
+#pragma once
+// scantag-cli subcommands. Each returns the process exit code: 0 success, 1 failure (one line on
+// stderr naming the file and the problem). Usage errors (exit 2) are CLI11's business in main.cpp.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scantag::cli {
+
+int runInfo(const std::vector<std::string>& files);
+
+struct RunOptions {
+    std::vector<std::string> scans;
+    std::optional<std::string> picks;
+    std::optional<std::string> tags;
+    std::optional<std::string> project;
+    std::string outDir;
+};
+int runPipeline(const RunOptions& options);
+
+// One line on stderr, the CLI's failure format.
+void printError(const std::string& message);
+
+} // namespace scantag::cli

@@ -1,0 +1,111 @@
+#include "Commands.h"
+
+#include "core/io/ScanIO.h"
+#include "core/model/Model.h"
+#include "core/registration/PickRegistration.h"
+
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace scantag::cli {
+
+namespace {
+
+constexpr const char* kCanonicalTagHeader =
+    "epc,element,kind,length_m,width_m,height_m,depth_m,area_m2,volume_m3,leg_length_m,leg_separation_m,openings,"
+    "colour,x,y,z,label,rssi_dbm,antenna,read_count";
+
+// Until the RFID stage lands, a tag table is only checked and counted: no stage can match tags yet.
+Result<std::size_t> countTags(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return makeError(ErrorCode::NotFound, "tag table: " + file + ": cannot open");
+    std::string line;
+    if (!std::getline(in, line)) return makeError(ErrorCode::MalformedFile, "tag table: " + file + ": empty file");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line != kCanonicalTagHeader)
+        return makeError(ErrorCode::MalformedFile, "tag table: " + file + ": line 1: header is not the canonical tag header");
+    std::size_t n = 0;
+    while (std::getline(in, line))
+        if (line.find_first_not_of(" \t\r") != std::string::npos) ++n;
+    return n;
+}
+
+std::string relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir) {
+    std::error_code ec;
+    const auto absFile = std::filesystem::absolute(file, ec);
+    const auto absDir = std::filesystem::absolute(dir, ec);
+    auto rel = std::filesystem::relative(absFile, absDir, ec);
+    if (ec || rel.empty()) return absFile.string();
+    return rel.generic_string();
+}
+
+} // namespace
+
+int runPipeline(const RunOptions& opt) {
+    if (opt.project) {
+        printError("scantag-cli run: " + *opt.project + ": project files (.stproj) are not supported by this version");
+        return 1;
+    }
+    TaskContext ctx;
+    ctx.log = [](LogLevel level, std::string_view msg) {
+        if (level >= LogLevel::Warning) std::cerr << msg << '\n';
+    };
+
+    // Import.
+    std::vector<Scan> scans;
+    std::set<std::string> names;
+    for (const auto& f : opt.scans) {
+        auto read = io::readScanFile(f, ctx);
+        if (!read) { printError(read.error().describe()); return 1; }
+        for (auto& s : read->scans) {
+            if (!names.insert(s.name).second) {
+                printError("scantag-cli run: " + f + ": scan name '" + s.name + "' is already used by another input");
+                return 1;
+            }
+            scans.push_back(std::move(s));
+        }
+    }
+    if (scans.empty()) { printError("scantag-cli run: the inputs hold no scans"); return 1; }
+
+    model::Model model;
+    for (const auto& s : scans)
+        model.scans.push_back({s.name, relativeTo(s.sourceFile, opt.outDir), s.cloud.size(), s.worldFromScan});
+
+    // Register (from picks, when given).
+    if (opt.picks) {
+        auto picks = registration::readPicksCsv(*opt.picks);
+        if (!picks) { printError(picks.error().describe()); return 1; }
+        std::vector<std::string> scanNames;
+        for (const auto& s : scans) scanNames.push_back(s.name);
+        auto reg = registration::registerFromPicks(scanNames, *picks, ctx);
+        if (!reg) { printError(reg.error().describe()); return 1; }
+        for (const auto& why : reg->unregisteredReasons) std::cerr << why << '\n';
+        for (std::size_t i = 0; i < scans.size(); ++i)
+            if (reg->worldFromScan[i]) model.scans[i].worldFromScan = *reg->worldFromScan[i];
+        model::RegistrationSummary summary{reg->rmsM, {}};
+        for (const auto& t : reg->targets) summary.targets.push_back({t.id, t.residualM, false});
+        model.registration = summary;
+    }
+
+    if (opt.tags) {
+        auto n = countTags(*opt.tags);
+        if (!n) { printError(n.error().describe()); return 1; }
+        std::cerr << "tags: " << *n << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+    }
+
+    std::error_code ec;
+    std::filesystem::create_directories(opt.outDir, ec);
+    if (ec) { printError("scantag-cli run: " + opt.outDir + ": cannot create folder: " + ec.message()); return 1; }
+    const auto out = std::filesystem::path(opt.outDir) / "model.json";
+    if (auto st = model::writeModelFile(out, model); !st) { printError(st.error().describe()); return 1; }
+    std::size_t points = 0;
+    for (const auto& s : scans) points += s.cloud.size();
+    std::cout << "wrote " << out.string() << ": " << scans.size() << " scans, " << points << " points";
+    if (model.registration) std::cout << ", registration rms " << model.registration->rmsM * 1000 << " mm";
+    std::cout << '\n';
+    return 0;
+}
+
+} // namespace scantag::cli
