@@ -1,0 +1,73 @@
+#pragma once
+// Private to core/io: whole-file reading, crash-safe writing, number formatting and the error
+// vocabulary shared by the PLY and PTX readers and writers.
+#include "core/base/Result.h"
+#include "core/io/ScanIO.h"
+
+#include <Eigen/Core>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace scantag::io::detail {
+
+// A file's bytes, read with one fread into a buffer sized from the file size.
+struct FileBytes {
+    std::unique_ptr<char[]> data;
+    std::size_t size = 0;
+    std::string_view view() const { return {data.get(), size}; }
+};
+
+// NotFound when the path does not exist, IoError when it is a directory or the OS refuses the read.
+// `reader` names the caller, e.g. "PLY reader".
+Result<FileBytes> readWholeFile(const std::filesystem::path& file, std::string_view reader);
+
+// "PLY reader: room.ply: byte 120: <what>" (position may be empty).
+Error fileError(ErrorCode code, std::string_view reader, const std::filesystem::path& file, std::string_view position,
+                std::string_view what);
+
+// Parsers over bytes already in memory, so readScanFile reads a file only once.
+Result<ReadOutcome> parsePly(std::string_view bytes, const std::filesystem::path& file, const TaskContext& ctx);
+Result<ReadOutcome> parsePtx(std::string_view bytes, const std::filesystem::path& file, const TaskContext& ctx);
+
+// The cloud origin offset for a cloud whose first point is `first` (metres): zero for local data,
+// the point rounded to whole metres once coordinates are large enough that float positions would
+// lose sub-millimetre precision.
+Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& first);
+
+// Shortest text that parses back to exactly the same value (std::to_chars, locale-free).
+void appendShortest(std::string& out, double v);
+void appendShortest(std::string& out, float v);
+void appendFixed(std::string& out, double v, int decimals);
+void appendInt(std::string& out, long long v);
+
+// Writes to "<file>.partial" and renames it over `file` on commit(), so a failed or cancelled
+// write never leaves a half-written file under the real name. Not copyable.
+class OutputFile {
+public:
+    static Result<std::unique_ptr<OutputFile>> open(const std::filesystem::path& file, std::string_view writer);
+    ~OutputFile();
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    // Callers append here and call flushIfLarge() now and then.
+    std::string buffer;
+    Status flushIfLarge();
+    Status commit();
+
+private:
+    OutputFile(std::filesystem::path file, std::filesystem::path temp, std::FILE* f, std::string_view writer);
+    Status flush();
+    std::filesystem::path file_, temp_;
+    std::FILE* f_ = nullptr;
+    std::string writer_;
+    bool committed_ = false;
+};
+
+// How many points between progress reports and cancel checks.
+inline constexpr std::size_t kProgressStride = 65536;
+
+} // namespace scantag::io::detail
