@@ -1,1 +1,13 @@
+# GUI tests: need an X display (run under xvfb-run -a -s "-screen 0 1920x1080x24"); label gui.
+scantag_add_test(NAME test_widgets_view LABEL gui
+  SOURCES test_point_cloud_view.cpp ViewTestScene.cpp QtAppEnvironment.cpp
+  LIBS scantag::widgets Qt6::Test)
 
+# Not a test: prints frame and pick times for a 20 M point scene (run by hand under Xvfb).
+add_executable(bench_point_cloud_view bench_point_cloud_view.cpp ViewTestScene.cpp)
+target_link_libraries(bench_point_cloud_view PRIVATE scantag::widgets Qt6::Test)
+
+# Parameter forms: plain Qt widgets (no VTK), still labelled gui since they need a QApplication.
+scantag_add_test(NAME test_widgets_params LABEL gui
+  SOURCES test_parameter_form.cpp QtAppEnvironment.cpp
+  LIBS scantag::widgets Qt6::Test)
