@@ -10,18 +10,48 @@ set(core_base_sources
 
 # --- io (PLY, PTX) ---
 set(core_io_sources
+  io/IoSupport.cpp
+  io/PlyHeader.cpp
+  io/PlyReader.cpp
+  io/PlyWriter.cpp
+  io/PtxReader.cpp
+  io/PtxWriter.cpp
+  io/ScanIO.cpp
 )
 
 # --- sim (scene simulator) ---
 set(core_sim_sources
+  sim/Epc.cpp
+  sim/GroundTruthJson.cpp
+  sim/PicksCsv.cpp
+  sim/PlanGeometry.cpp
+  sim/Primitive.cpp
+  sim/RayCaster.cpp
+  sim/RoomFurnisher.cpp
+  sim/RoomShellBuilder.cpp
+  sim/ScanSimulator.cpp
+  sim/ScannerPlacement.cpp
+  sim/SceneGenerator.cpp
+  sim/SceneTags.cpp
+  sim/SimulationWriter.cpp
+  sim/TagsCsv.cpp
 )
 
 # --- view support (screen picking, colouring, level of detail; no VTK) ---
 set(core_view_sources
+  view/Colouring.cpp
+  view/LevelOfDetail.cpp
+  view/ScreenPick.cpp
+  view/TurntableCamera.cpp
+  view/RobustBounds.cpp
 )
 
 # --- pipeline: registration from picks, model.json ---
 set(core_pipeline_sources
+  model/Model.cpp
+  registration/Picks.cpp
+  registration/RigidSolve.cpp
+  registration/PickRegistration.cpp
 )
 
 add_library(scantag_core STATIC

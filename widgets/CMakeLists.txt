@@ -1,1 +1,55 @@
 # scantag_widgets: Qt6 widgets and our own VTK bridge. Never VTK::GUISupportQt (Qt5 in Debian).
+
+# --- view ---
+set(widgets_view_sources
+  view/PointCloudView.cpp
+  view/PointCloudView.h
+  view/PickResult.h
+  view/ScanLayer.cpp
+  view/ScanLayer.h
+)
+set(widgets_view_vtk_modules
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+# --- end view ---
+
+# --- panels and shell (h-shell) ---
+set(widgets_shell_sources
+  tasks/TaskRunner.cpp tasks/TaskRunner.h
+  tasks/TaskStatusWidget.cpp tasks/TaskStatusWidget.h
+  panels/LogPanel.cpp panels/LogPanel.h
+  panels/ScansPanel.cpp panels/ScansPanel.h
+  panels/StatePanel.cpp panels/StatePanel.h
+  panels/RegistrationPanel.cpp panels/RegistrationPanel.h
+  panels/StructurePanel.cpp panels/StructurePanel.h
+  panels/TagsPanel.cpp panels/TagsPanel.h
+  panels/ReviewPanel.cpp panels/ReviewPanel.h
+  panels/WelcomePanel.cpp panels/WelcomePanel.h
+  shell/ScanCollection.cpp shell/ScanCollection.h
+  shell/ProjectManifest.cpp shell/ProjectManifest.h
+  shell/ScanLoader.cpp shell/ScanLoader.h
+  shell/RecentFiles.cpp shell/RecentFiles.h
+  shell/MessageBar.cpp shell/MessageBar.h
+  shell/SceneStatusLabel.cpp shell/SceneStatusLabel.h
+)
+set(widgets_shell_libs
+  nlohmann_json::nlohmann_json
+)
+# --- end panels and shell ---
+
+# --- parameter forms (lead) ---
+set(widgets_params_sources
+  params/ParameterForm.cpp
+  params/ParameterForm.h
+)
+# --- end parameter forms ---
+
+add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_params_sources})
+add_library(scantag::widgets ALIAS scantag_widgets)
+set_target_properties(scantag_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(scantag_widgets PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(scantag_widgets PRIVATE -Wall -Wextra)
+target_link_libraries(scantag_widgets
+  PUBLIC Qt6::Widgets scantag::core
+  PRIVATE ${widgets_view_vtk_modules} ${widgets_shell_libs})
+# Registers the OpenGL render window and mapper factories; without it VTK creates nothing.
+vtk_module_autoinit(TARGETS scantag_widgets MODULES ${widgets_view_vtk_modules})

@@ -1,1 +1,13 @@
+scantag_add_test(NAME test_cli LABEL core
+  SOURCES test_cli.cpp RunProcess.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli scantag-cli scantag-sim)
 
+# --- GUI shell tests (h-shell); run under xvfb-run ---
+if(SCANTAG_BUILD_GUI)
+  scantag_add_test(NAME test_gui_shell LABEL gui
+    SOURCES test_gui_qtapp.cpp test_gui_taskrunner.cpp test_gui_mainwindow.cpp test_gui_project.cpp GuiTestFiles.h
+    LIBS scantag::gui_app scantag::widgets scantag_resources Qt6::Test)
+  target_include_directories(test_gui_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+# --- end GUI shell tests ---

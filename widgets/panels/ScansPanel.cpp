@@ -1,0 +1,87 @@
+#include "widgets/panels/ScansPanel.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace scantag::widgets {
+
+ScansPanel::ScansPanel(QWidget* parent)
+    : QWidget(parent), table_(new QTableWidget(this)), summary_(new QLabel(this)),
+      remove_(new QPushButton(tr("Remove"), this)) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    table_->setColumnCount(5);
+    table_->setHorizontalHeaderLabels({tr("Name"), tr("File"), tr("Points"), tr("Fields"), tr("Grid")});
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->verticalHeader()->setVisible(false);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setAlternatingRowColors(true);
+    summary_->setWordWrap(true);
+    remove_->setToolTip(tr("Close the selected scans (files on disk are not touched)"));
+    remove_->setEnabled(false);
+
+    auto* row = new QHBoxLayout;
+    row->addWidget(summary_, 1);
+    row->addWidget(remove_);
+    layout->addWidget(table_, 1);
+    layout->addLayout(row);
+
+    connect(table_, &QTableWidget::itemSelectionChanged, this,
+            [this] { remove_->setEnabled(!table_->selectionModel()->selectedRows().isEmpty()); });
+    connect(remove_, &QPushButton::clicked, this, [this] {
+        std::vector<int> rows;
+        for (const auto& idx : table_->selectionModel()->selectedRows()) rows.push_back(idx.row());
+        std::sort(rows.begin(), rows.end());
+        if (!rows.empty()) emit removeRequested(rows);
+    });
+    setScans({});
+}
+
+void ScansPanel::setScans(const std::vector<std::shared_ptr<const Scan>>& scans) {
+    table_->clearContents();
+    table_->setRowCount(int(scans.size()));
+    const QLocale locale;
+    std::size_t total = 0;
+    for (int r = 0; r < int(scans.size()); ++r) {
+        const Scan& s = *scans[std::size_t(r)];
+        total += s.cloud.size();
+        QStringList fields;
+        for (const auto& f : s.cloud.fieldNames()) fields << QString::fromStdString(f);
+        const QString grid = s.cloud.isOrganised()
+                                 ? QStringLiteral("%1 x %2").arg(s.cloud.grid.rows).arg(s.cloud.grid.cols)
+                                 : tr("unorganised");
+        const QString file = QString::fromStdString(s.sourceFile.filename().string());
+        const QStringList cells{QString::fromStdString(s.name), file, locale.toString(qulonglong(s.cloud.size())),
+                                fields.join(' '), grid};
+        for (int c = 0; c < cells.size(); ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            if (c == 1) item->setToolTip(QString::fromStdString(s.sourceFile.string()));
+            if (c == 2) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(r, c, item);
+        }
+    }
+    table_->resizeColumnsToContents();
+    if (scans.empty())
+        summary_->setText(tr("No scans loaded. Use File > Open scans... (Ctrl+O) or open the sample project."));
+    else
+        summary_->setText(tr("%n scan(s), %1 points", nullptr, int(scans.size())).arg(locale.toString(qulonglong(total))));
+    remove_->setEnabled(false);
+}
+
+int ScansPanel::rowCount() const { return table_->rowCount(); }
+
+QString ScansPanel::cellText(int row, int column) const {
+    const auto* item = table_->item(row, column);
+    return item ? item->text() : QString();
+}
+
+} // namespace scantag::widgets

@@ -1,0 +1,39 @@
+#pragma once
+// ScansPanel: a table of the open scans (name, file, points, fields, grid rows x cols or
+// "unorganised") with a Remove button for the selected rows. It only displays; removal is a
+// request (removeRequested) that the owner of the scans carries out. GUI thread only.
+#include "core/geometry/Scan.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace scantag::widgets {
+
+class ScansPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ScansPanel(QWidget* parent = nullptr);
+
+    void setScans(const std::vector<std::shared_ptr<const scantag::Scan>>& scans);
+
+    int rowCount() const;
+    QString cellText(int row, int column) const; // columns: 0 name, 1 file, 2 points, 3 fields, 4 grid
+    QTableWidget* table() const { return table_; }
+    QPushButton* removeButton() const { return remove_; }
+
+signals:
+    void removeRequested(std::vector<int> rows);
+
+private:
+    QTableWidget* table_;
+    QLabel* summary_;
+    QPushButton* remove_;
+};
+
+} // namespace scantag::widgets

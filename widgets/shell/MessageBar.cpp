@@ -1,0 +1,47 @@
+#include "widgets/shell/MessageBar.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QStyle>
+
+namespace scantag::widgets {
+
+MessageBar::MessageBar(QWidget* parent)
+    : QWidget(parent), icon_(new QLabel(this)), label_(new QLabel(this)), showLog_(new QPushButton(tr("Show log"), this)),
+      close_(new QPushButton(this)) {
+    setAutoFillBackground(true);
+    QPalette pal = palette();
+    pal.setColor(QPalette::Window, QColor(0xfc, 0xe4, 0xe0));
+    pal.setColor(QPalette::WindowText, QColor(0x5a, 0x10, 0x08));
+    setPalette(pal);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(8, 4, 8, 4);
+    icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxWarning).pixmap(24, 24));
+    label_->setWordWrap(true);
+    label_->setTextFormat(Qt::RichText);
+    label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    close_->setIcon(style()->standardIcon(QStyle::SP_DialogCloseButton));
+    close_->setFlat(true);
+    close_->setToolTip(tr("Dismiss"));
+    layout->addWidget(icon_, 0, Qt::AlignTop);
+    layout->addWidget(label_, 1);
+    layout->addWidget(showLog_, 0, Qt::AlignTop);
+    layout->addWidget(close_, 0, Qt::AlignTop);
+    connect(close_, &QPushButton::clicked, this, &QWidget::hide);
+    connect(showLog_, &QPushButton::clicked, this, &MessageBar::showLogRequested);
+    hide();
+}
+
+void MessageBar::showProblems(const QString& headline, const QStringList& details) {
+    constexpr int kShown = 4;
+    QString html = QStringLiteral("<b>%1</b>").arg(headline.toHtmlEscaped());
+    for (int i = 0; i < details.size() && i < kShown; ++i) html += QStringLiteral("<br>") + details[i].toHtmlEscaped();
+    if (details.size() > kShown) html += QStringLiteral("<br>") + tr("...and %n more (see the Log panel)", nullptr, int(details.size() - kShown));
+    label_->setText(html);
+    show();
+}
+
+QString MessageBar::text() const { return label_->text(); }
+
+} // namespace scantag::widgets

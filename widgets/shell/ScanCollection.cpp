@@ -1,0 +1,39 @@
+#include "widgets/shell/ScanCollection.h"
+
+#include <algorithm>
+
+namespace scantag::widgets {
+
+std::size_t ScanCollection::totalPoints() const {
+    std::size_t n = 0;
+    for (const auto& s : scans_) n += s->cloud.size();
+    return n;
+}
+
+void ScanCollection::add(std::vector<ScanPtr> scans) {
+    if (scans.empty()) return;
+    for (auto& s : scans)
+        if (s) scans_.push_back(std::move(s));
+    emit changed();
+}
+
+void ScanCollection::remove(std::vector<int> indices) {
+    std::sort(indices.begin(), indices.end());
+    indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+    bool any = false;
+    // Back to front so earlier indices stay valid while erasing.
+    for (auto it = indices.rbegin(); it != indices.rend(); ++it) {
+        if (*it < 0 || *it >= count()) continue;
+        scans_.erase(scans_.begin() + *it);
+        any = true;
+    }
+    if (any) emit changed();
+}
+
+void ScanCollection::clear() {
+    if (scans_.empty()) return;
+    scans_.clear();
+    emit changed();
+}
+
+} // namespace scantag::widgets

@@ -1,0 +1,38 @@
+#pragma once
+// ScanCollection: the scans open in the session, shared immutably with the view, the panels and
+// worker tasks (workers take shared_ptr<const Scan> and return new objects, never edit these).
+// Emits changed() after every edit. GUI thread only.
+#include "core/geometry/Scan.h"
+
+#include <QObject>
+
+#include <memory>
+#include <vector>
+
+namespace scantag::widgets {
+
+class ScanCollection : public QObject {
+    Q_OBJECT
+public:
+    using ScanPtr = std::shared_ptr<const scantag::Scan>;
+
+    explicit ScanCollection(QObject* parent = nullptr) : QObject(parent) {}
+
+    const std::vector<ScanPtr>& scans() const { return scans_; }
+    int count() const { return int(scans_.size()); }
+    bool empty() const { return scans_.empty(); }
+    std::size_t totalPoints() const;
+
+    void add(std::vector<ScanPtr> scans);
+    // Indices out of range are ignored; duplicates count once.
+    void remove(std::vector<int> indices);
+    void clear();
+
+signals:
+    void changed();
+
+private:
+    std::vector<ScanPtr> scans_;
+};
+
+} // namespace scantag::widgets

@@ -1,0 +1,143 @@
+#include "widgets/shell/ScanLoader.h"
+
+#include "core/io/ScanIO.h"
+#include "widgets/shell/ProjectManifest.h"
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+#include <set>
+
+namespace scantag::widgets {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One file to read, and the model.json entry it came from (if any).
+struct FileJob {
+    fs::path file;
+    std::optional<ProjectScanEntry> entry;
+    std::size_t inputIndex = 0;
+};
+
+bool isScanExtension(const fs::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".ply" || ext == ".ptx";
+}
+
+bool isManifest(const fs::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".json";
+}
+
+void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJob>& jobs, LoadedScans& out,
+                 const TaskContext& ctx) {
+    auto manifest = readProjectManifest(path);
+    if (!manifest) {
+        out.problems.push_back(manifest.error());
+        return;
+    }
+    for (auto& p : manifest->problems) out.problems.push_back(std::move(p));
+    if (manifest->scans.empty())
+        out.problems.push_back(makeError(ErrorCode::Degenerate,
+                                         "model.json reader: " + manifest->modelFile.string() + ": lists no usable scans"));
+    ctx.info("Project " + manifest->modelFile.string() + ": " + std::to_string(manifest->scans.size()) + " scans listed");
+    for (auto& e : manifest->scans) jobs.push_back({e.file, e, inputIndex});
+}
+
+std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, LoadedScans& out, const TaskContext& ctx) {
+    std::vector<FileJob> jobs;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const fs::path& in = inputs[i];
+        std::error_code ec;
+        if (fs::is_directory(in, ec)) {
+            if (fs::exists(in / "model.json", ec)) {
+                addManifest(in / "model.json", i, jobs, out, ctx);
+                continue;
+            }
+            std::vector<fs::path> files;
+            for (const auto& de : fs::directory_iterator(in, ec))
+                if (de.is_regular_file(ec) && isScanExtension(de.path())) files.push_back(de.path());
+            std::sort(files.begin(), files.end());
+            if (files.empty())
+                out.problems.push_back(makeError(ErrorCode::NotFound, in.string() + ": folder has no model.json and no .ply/.ptx files"));
+            for (auto& f : files) jobs.push_back({f, std::nullopt, i});
+        } else if (isManifest(in)) {
+            addManifest(in, i, jobs, out, ctx);
+        } else {
+            jobs.push_back({in, std::nullopt, i});
+        }
+    }
+    return jobs;
+}
+
+// Fills what readers may leave empty and applies the project's entry.
+void finishScans(std::vector<Scan>& scans, const FileJob& job, LoadedScans& out, const TaskContext& ctx) {
+    const std::string fileName = job.file.filename().string();
+    if (job.entry && scans.size() > 1) {
+        ctx.warn(fileName + ": model.json lists it as one scan but it holds " + std::to_string(scans.size()) +
+                 "; using the first");
+        scans.resize(1);
+    }
+    for (std::size_t k = 0; k < scans.size(); ++k) {
+        Scan& s = scans[k];
+        if (s.sourceFile.empty()) s.sourceFile = job.file;
+        if (job.entry) {
+            s.name = job.entry->name;
+            if (job.entry->worldFromScan) s.worldFromScan = *job.entry->worldFromScan;
+            if (job.entry->points && *job.entry->points != s.cloud.size())
+                ctx.warn(fileName + ": model.json records " + std::to_string(*job.entry->points) + " points, the file has " +
+                         std::to_string(s.cloud.size()));
+        } else if (s.name.empty()) {
+            s.name = job.file.stem().string() + (scans.size() > 1 ? " #" + std::to_string(k + 1) : std::string());
+        }
+        out.scans.push_back(std::make_shared<const Scan>(std::move(s)));
+    }
+}
+
+} // namespace
+
+Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const TaskContext& ctx) {
+    const auto cancelled = [] { return makeError(ErrorCode::Cancelled, "open scans: cancelled"); };
+    LoadedScans out;
+    const std::vector<FileJob> jobs = planJobs(inputs, out, ctx);
+    std::set<std::size_t> openedInputs;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (ctx.cancelled()) return cancelled();
+        const FileJob& job = jobs[j];
+        const TaskContext sub = ctx.sub(double(j) / double(jobs.size()), double(j + 1) / double(jobs.size()));
+        Result<io::ReadOutcome> read = makeError(ErrorCode::Internal, job.file.string() + ": not read");
+        try {
+            read = io::readScanFile(job.file, sub);
+        } catch (const std::exception& e) {
+            read = makeError(ErrorCode::Internal, job.file.string() + ": reader threw: " + e.what());
+        }
+        if (!read) {
+            if (read.error().code == ErrorCode::Cancelled && ctx.cancelled()) return cancelled();
+            Error e = read.error();
+            // The user must be able to tell which file failed, whatever the reader wrote.
+            if (e.message.find(job.file.filename().string()) == std::string::npos) e.message = job.file.string() + ": " + e.message;
+            out.problems.push_back(std::move(e));
+            continue;
+        }
+        std::size_t points = 0;
+        for (const auto& s : read->scans) points += s.cloud.size();
+        ctx.info(job.file.filename().string() + ": " + read->format + ", " + std::to_string(read->scans.size()) +
+                 " scan(s), " + std::to_string(points) + " points");
+        if (read->scans.empty()) {
+            out.problems.push_back(makeError(ErrorCode::Degenerate, job.file.string() + ": file holds no scans"));
+            continue;
+        }
+        finishScans(read->scans, job, out, ctx);
+        openedInputs.insert(job.inputIndex);
+    }
+    if (ctx.cancelled()) return cancelled();
+    ctx.report(1.0);
+    for (std::size_t i : openedInputs) out.openedInputs.push_back(inputs[i]);
+    return out;
+}
+
+} // namespace scantag::widgets
