@@ -25,7 +25,6 @@ set(widgets_shell_sources
   panels/ReviewPanel.cpp panels/ReviewPanel.h
   panels/WelcomePanel.cpp panels/WelcomePanel.h
   shell/ScanCollection.cpp shell/ScanCollection.h
-  shell/ProjectManifest.cpp shell/ProjectManifest.h
   shell/ScanLoader.cpp shell/ScanLoader.h
   shell/RecentFiles.cpp shell/RecentFiles.h
   shell/MessageBar.cpp shell/MessageBar.h

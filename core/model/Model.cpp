@@ -10,14 +10,17 @@
 
 namespace scantag::model {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string toJson(const Model& model) {
     json scans = json::array();
     for (const auto& s : model.scans) {
-        const auto m = toRowMajor(s.worldFromScan);
-        scans.push_back({{"name", s.name}, {"file", s.file}, {"points", s.points},
-                         {"world_from_scan", std::vector<double>(m.begin(), m.end())}});
+        json entry = {{"name", s.name}, {"file", s.file}};
+        if (s.points) entry["points"] = *s.points;
+        const auto m = toRowMajor(s.worldFromScan.value_or(Eigen::Isometry3d::Identity()));
+        entry["world_from_scan"] = std::vector<double>(m.begin(), m.end());
+        scans.push_back(std::move(entry));
     }
     json j = {{"schema", kModelSchema}, {"units", "m"}, {"scans", scans}};
     if (model.registration) {
@@ -29,38 +32,63 @@ std::string toJson(const Model& model) {
     return j.dump(1) + "\n";
 }
 
-Result<Model> fromJson(const std::string& text, const std::string& subject) {
-    auto bad = [&](const std::string& what) { return makeError(ErrorCode::MalformedFile, "model.json reader: " + subject + ": " + what); };
-    json j = json::parse(text, nullptr, false);
-    if (j.is_discarded()) return bad("not valid JSON");
-    if (!j.is_object()) return bad("top level is not an object");
-    if (!j.contains("schema") || !j["schema"].is_string()) return bad("missing \"schema\"");
-    if (j["schema"] != kModelSchema)
-        return makeError(ErrorCode::UnsupportedFormat, "model.json reader: " + subject + ": schema '" +
-                                                           j["schema"].get<std::string>() + "' is not " + kModelSchema);
-    Model model;
-    if (!j.contains("scans") || !j["scans"].is_array()) return bad("missing \"scans\" array");
-    for (std::size_t i = 0; i < j["scans"].size(); ++i) {
-        const json& s = j["scans"][i];
-        const std::string where = "scans[" + std::to_string(i) + "]";
-        if (!s.is_object() || !s.contains("file") || !s["file"].is_string()) return bad(where + ": missing \"file\"");
-        ScanEntry e;
-        e.file = s["file"].get<std::string>();
-        if (s.contains("name") && s["name"].is_string()) e.name = s["name"].get<std::string>();
-        if (s.contains("points") && s["points"].is_number_unsigned()) e.points = s["points"].get<std::size_t>();
-        if (s.contains("world_from_scan")) {
-            const json& m = s["world_from_scan"];
-            if (!m.is_array() || m.size() != 16) return bad(where + ": world_from_scan must have 16 numbers");
-            std::array<double, 16> v{};
-            for (std::size_t k = 0; k < 16; ++k) {
-                if (!m[k].is_number()) return bad(where + ": world_from_scan has a non-number");
-                v[k] = m[k].get<double>();
-            }
-            auto pose = fromRowMajor(v, "model.json reader: " + subject + ": " + where);
-            if (!pose) return pose.error();
-            e.worldFromScan = *pose;
+namespace {
+
+Result<ScanEntry> readScanEntry(const json& j, const std::string& where) {
+    auto bad = [&](const std::string& what) { return makeError(ErrorCode::MalformedFile, where + ": " + what); };
+    if (!j.is_object()) return bad("not an object");
+    const auto file = j.find("file");
+    if (file == j.end() || !file->is_string() || file->get<std::string>().empty()) return bad("missing \"file\"");
+    ScanEntry e;
+    e.file = file->get<std::string>();
+    const auto name = j.find("name");
+    if (name != j.end() && !name->is_string()) return bad("\"name\" is not a string");
+    e.name = (name != j.end() && !name->get<std::string>().empty()) ? name->get<std::string>()
+                                                                    : fs::path(e.file).stem().string();
+    const auto points = j.find("points");
+    if (points != j.end()) {
+        if (!points->is_number_unsigned()) return bad("\"points\" is not a count");
+        e.points = points->get<std::size_t>();
+    }
+    const auto pose = j.find("world_from_scan");
+    if (pose != j.end()) {
+        if (!pose->is_array() || pose->size() != 16) return bad("\"world_from_scan\" needs 16 numbers");
+        std::array<double, 16> m{};
+        for (std::size_t k = 0; k < 16; ++k) {
+            if (!(*pose)[k].is_number()) return bad("\"world_from_scan\"[" + std::to_string(k) + "] is not a number");
+            m[k] = (*pose)[k].get<double>();
         }
-        model.scans.push_back(std::move(e));
+        auto iso = fromRowMajor(m, where + " (" + e.name + ")");
+        if (!iso) return makeError(ErrorCode::MalformedFile, iso.error().message);
+        e.worldFromScan = *iso;
+    }
+    return e;
+}
+
+} // namespace
+
+Result<Model> fromJson(const std::string& text, const std::string& subject) {
+    const std::string who = "model.json reader: " + subject;
+    auto bad = [&](const std::string& what) { return makeError(ErrorCode::MalformedFile, who + ": " + what); };
+    json j;
+    try { // parsed with exceptions because only the exception carries the byte position of the fault
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return bad(std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.is_object()) return bad("top level is not an object");
+    const auto schema = j.find("schema");
+    if (schema == j.end() || !schema->is_string()) return bad(std::string("missing \"schema\" (expected \"") + kModelSchema + "\")");
+    if (*schema != kModelSchema)
+        return makeError(ErrorCode::UnsupportedFormat,
+                         who + ": schema \"" + schema->get<std::string>() + "\", expected \"" + kModelSchema + "\"");
+    const auto scans = j.find("scans");
+    if (scans == j.end() || !scans->is_array()) return bad("missing \"scans\" array");
+    Model model;
+    for (std::size_t i = 0; i < scans->size(); ++i) {
+        auto e = readScanEntry((*scans)[i], who + ": scans[" + std::to_string(i) + "]");
+        if (e) model.scans.push_back(std::move(*e));
+        else model.problems.push_back(e.error());
     }
     if (j.contains("registration") && j["registration"].is_object()) {
         const json& r = j["registration"];
@@ -80,19 +108,30 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
     return model;
 }
 
-Result<Model> readModelFile(const std::filesystem::path& file) {
+fs::path modelFileFor(const fs::path& path) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
+    return fs::is_directory(path, ec) ? path / "model.json" : path;
+}
+
+fs::path resolveScanFile(const fs::path& modelFile, const ScanEntry& entry) {
+    const fs::path p(entry.file);
+    return p.is_absolute() ? p : (modelFile.parent_path() / p).lexically_normal();
+}
+
+Result<Model> readModelFile(const fs::path& path) {
+    const fs::path file = modelFileFor(path);
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
         return makeError(ErrorCode::NotFound, "model.json reader: " + file.string() + ": no such file");
     std::ifstream in(file, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, "model.json reader: " + file.string() + ": cannot open");
+    if (!in) return makeError(ErrorCode::IoError, "model.json reader: " + file.string() + ": cannot open for reading");
     std::ostringstream ss;
     ss << in.rdbuf();
     return fromJson(ss.str(), file.string());
 }
 
-Status writeModelFile(const std::filesystem::path& file, const Model& model) {
-    const std::filesystem::path tmp = file.string() + ".tmp";
+Status writeModelFile(const fs::path& file, const Model& model) {
+    const fs::path tmp = file.string() + ".tmp";
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) return makeError(ErrorCode::IoError, "model.json writer: " + tmp.string() + ": cannot create");
@@ -101,7 +140,7 @@ Status writeModelFile(const std::filesystem::path& file, const Model& model) {
         if (!out) return makeError(ErrorCode::IoError, "model.json writer: " + tmp.string() + ": write failed");
     }
     std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
+    fs::rename(tmp, file, ec);
     if (ec) return makeError(ErrorCode::IoError, "model.json writer: " + file.string() + ": " + ec.message());
     return {};
 }

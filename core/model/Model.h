@@ -14,10 +14,10 @@
 namespace scantag::model {
 
 struct ScanEntry {
-    std::string name;
-    std::string file;                 // as given, or relative to model.json's folder
-    std::size_t points = 0;
-    Eigen::Isometry3d worldFromScan = Eigen::Isometry3d::Identity();
+    std::string name;                 // read: defaults to the file's stem
+    std::string file;                 // as written: absolute, or relative to model.json's folder
+    std::optional<std::size_t> points;
+    std::optional<Eigen::Isometry3d> worldFromScan; // absent: keep the pose the scan file gives
 };
 
 struct TargetResidual {
@@ -34,17 +34,27 @@ struct RegistrationSummary {
 struct Model {
     std::vector<ScanEntry> scans;
     std::optional<RegistrationSummary> registration;
+    // Read only: scan entries that could not be used, each naming the file and the entry. They are
+    // skipped so that one broken entry never drops the others.
+    std::vector<Error> problems;
 };
 
 inline constexpr const char* kModelSchema = "scantag.model/1";
 
 // Pretty-printed JSON text.
 std::string toJson(const Model& model);
-// Parses model.json text. `subject` (usually the file name) prefixes error messages.
-// Unknown keys are kept out of the struct but not an error, so newer stages don't break readers.
+// Parses model.json text. `subject` (usually the file name) prefixes error messages. Fails only when
+// the document as a whole is unusable (not JSON, wrong schema, no scans array); bad scan entries
+// go to Model::problems. Unknown keys are ignored, so newer stages don't break readers.
 Result<Model> fromJson(const std::string& text, const std::string& subject);
 
-Result<Model> readModelFile(const std::filesystem::path& file);
+// `path` is a model.json or a folder holding one. Errors: NotFound, IoError, MalformedFile,
+// UnsupportedFormat (another schema), each naming the file.
+Result<Model> readModelFile(const std::filesystem::path& path);
+// The model.json beside which relative scan paths resolve, for a file or folder argument.
+std::filesystem::path modelFileFor(const std::filesystem::path& path);
+// An entry's scan file as a usable path: absolute as is, relative against model.json's folder.
+std::filesystem::path resolveScanFile(const std::filesystem::path& modelFile, const ScanEntry& entry);
 // Atomic: writes FILE.tmp then renames, so a crash never leaves a half-written model.json.
 Status writeModelFile(const std::filesystem::path& file, const Model& model);
 

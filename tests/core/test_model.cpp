@@ -22,7 +22,9 @@ TEST(ModelJson, RoundTripKeepsScansAndRegistration) {
     ASSERT_TRUE(back.ok()) << back.error().message;
     ASSERT_EQ(back->scans.size(), 2u);
     EXPECT_EQ(back->scans[1].points, 99u);
-    EXPECT_TRUE(back->scans[1].worldFromScan.isApprox(p, 1e-12));
+    ASSERT_TRUE(back->scans[1].worldFromScan.has_value());
+    EXPECT_TRUE(back->scans[1].worldFromScan->isApprox(p, 1e-12));
+    EXPECT_TRUE(back->problems.empty());
     ASSERT_TRUE(back->registration.has_value());
     EXPECT_TRUE(back->registration->targets[1].rejected);
 }
@@ -33,17 +35,56 @@ TEST(ModelJson, WithoutRegistrationHasNoRegistrationKey) {
     EXPECT_EQ(model::toJson(m).find("registration"), std::string::npos);
 }
 
-TEST(ModelJson, RejectsBadInputWithTheFileName) {
-    for (const char* text : {"", "[]", "{\"schema\":\"scantag.model/1\"}", "{\"schema\":\"other/9\",\"scans\":[]}",
-                             R"({"schema":"scantag.model/1","scans":[{"file":"a","world_from_scan":[1,2]}]})",
-                             R"({"schema":"scantag.model/1","scans":[{"file":"a","world_from_scan":[2,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}]})"}) {
+TEST(ModelJson, UnusableDocumentsFailWithTheFileName) {
+    for (const char* text : {"", "[]", "{\"schema\":\"scantag.model/1\"}", "{\"schema\": \"scantag.model/1\", \"scans\": ["}) {
         auto r = model::fromJson(text, "bad.json");
         ASSERT_FALSE(r.ok()) << text;
+        EXPECT_EQ(r.error().code, ErrorCode::MalformedFile);
         EXPECT_NE(r.error().message.find("bad.json"), std::string::npos) << r.error().message;
     }
+    auto future = model::fromJson(R"({"schema":"scantag.model/9","scans":[]})", "future.json");
+    ASSERT_FALSE(future.ok());
+    EXPECT_EQ(future.error().code, ErrorCode::UnsupportedFormat);
     auto missing = model::readModelFile(std::filesystem::path(SCANTAG_TEST_TMP) / "does-not-exist.json");
     ASSERT_FALSE(missing.ok());
     EXPECT_EQ(missing.error().code, ErrorCode::NotFound);
+    EXPECT_NE(missing.error().message.find("does-not-exist.json"), std::string::npos);
+}
+
+TEST(ModelJson, BadScanEntriesAreReportedAndSkipped) {
+    auto m = model::fromJson(R"({"schema":"scantag.model/1","scans":[
+        {"name":"no file"},
+        {"file":"a.ply","world_from_scan":[2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]},
+        {"file":"b.ply","world_from_scan":[1,2,3]},
+        {"file":"c.ply","points":-4},
+        {"file":"ok.ply"}]})", "m.json");
+    ASSERT_TRUE(m.ok()) << m.error().describe();
+    ASSERT_EQ(m->scans.size(), 1u);
+    EXPECT_EQ(m->scans[0].name, "ok"); // defaults to the stem
+    EXPECT_FALSE(m->scans[0].worldFromScan.has_value());
+    EXPECT_FALSE(m->scans[0].points.has_value());
+    ASSERT_EQ(m->problems.size(), 4u);
+    EXPECT_NE(m->problems[0].message.find("m.json: scans[0]"), std::string::npos);
+    EXPECT_NE(m->problems[1].message.find("not orthonormal"), std::string::npos) << m->problems[1].message;
+    EXPECT_NE(m->problems[2].message.find("16 numbers"), std::string::npos);
+    EXPECT_NE(m->problems[3].message.find("not a count"), std::string::npos);
+}
+
+TEST(ModelJson, ReadsFromAFolderAndResolvesRelativeScanFiles) {
+    const auto dir = std::filesystem::path(SCANTAG_TEST_TMP) / "model_folder";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "model.json") << R"({"schema":"scantag.model/1","walls":[],"scans":[
+        {"name":"s0","file":"scan_00.ply","points":10,"world_from_scan":[0,-1,0,1, 1,0,0,2, 0,0,1,3, 0,0,0,1]},
+        {"file":"/abs/elsewhere/scan_01.ply"}]})";
+    auto m = model::readModelFile(dir);
+    ASSERT_TRUE(m.ok()) << m.error().describe();
+    ASSERT_EQ(m->scans.size(), 2u);
+    const auto modelFile = model::modelFileFor(dir);
+    EXPECT_EQ(modelFile, dir / "model.json");
+    EXPECT_EQ(model::resolveScanFile(modelFile, m->scans[0]), dir / "scan_00.ply");
+    EXPECT_EQ(model::resolveScanFile(modelFile, m->scans[1]), std::filesystem::path("/abs/elsewhere/scan_01.ply"));
+    ASSERT_TRUE(m->scans[0].worldFromScan.has_value());
+    EXPECT_TRUE((*m->scans[0].worldFromScan * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d(1, 3, 3)));
 }
 
 TEST(ModelJson, WriteIsAtomicAndReadable) {

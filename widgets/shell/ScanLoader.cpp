@@ -1,7 +1,7 @@
 #include "widgets/shell/ScanLoader.h"
 
 #include "core/io/ScanIO.h"
-#include "widgets/shell/ProjectManifest.h"
+#include "core/model/Model.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +17,7 @@ namespace {
 // One file to read, and the model.json entry it came from (if any).
 struct FileJob {
     fs::path file;
-    std::optional<ProjectScanEntry> entry;
+    std::optional<model::ScanEntry> entry;
     std::size_t inputIndex = 0;
 };
 
@@ -35,7 +35,8 @@ bool isManifest(const fs::path& p) {
 
 void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJob>& jobs, LoadedScans& out,
                  const TaskContext& ctx) {
-    auto manifest = readProjectManifest(path);
+    const fs::path modelFile = model::modelFileFor(path);
+    auto manifest = model::readModelFile(modelFile);
     if (!manifest) {
         out.problems.push_back(manifest.error());
         return;
@@ -43,9 +44,9 @@ void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJ
     for (auto& p : manifest->problems) out.problems.push_back(std::move(p));
     if (manifest->scans.empty())
         out.problems.push_back(makeError(ErrorCode::Degenerate,
-                                         "model.json reader: " + manifest->modelFile.string() + ": lists no usable scans"));
-    ctx.info("Project " + manifest->modelFile.string() + ": " + std::to_string(manifest->scans.size()) + " scans listed");
-    for (auto& e : manifest->scans) jobs.push_back({e.file, e, inputIndex});
+                                         "model.json reader: " + modelFile.string() + ": lists no usable scans"));
+    ctx.info("Project " + modelFile.string() + ": " + std::to_string(manifest->scans.size()) + " scans listed");
+    for (auto& e : manifest->scans) jobs.push_back({model::resolveScanFile(modelFile, e), e, inputIndex});
 }
 
 std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, LoadedScans& out, const TaskContext& ctx) {
