@@ -1,0 +1,178 @@
+// `scantag-cli tags encode|decode|epc`: the RFID core on the command line. Flags in, hex or JSON
+// out; every check lives in core/rfid so the CLI accepts exactly what the GUI and files accept.
+#include "Commands.h"
+
+#include "core/rfid/EpcDecoder.h"
+#include "core/rfid/HexBytes.h"
+#include "core/rfid/TagPayload.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace scantag::cli {
+
+class TagsCommand {
+public:
+    CLI::App* tags = nullptr;
+    CLI::App* encode = nullptr;
+    CLI::App* decode = nullptr;
+    CLI::App* epc = nullptr;
+
+    std::string element, kind, colour, label, hex;
+    double dims[rfid::kFieldCount - 1] = {};
+    CLI::Option* dimOpts[rfid::kFieldCount - 1] = {};
+    int openings = 0;
+    CLI::Option* openingsOpt = nullptr;
+    CLI::Option* colourOpt = nullptr;
+    CLI::Option* labelOpt = nullptr;
+    std::vector<double> position;
+};
+
+namespace {
+
+// "--length-m" from "length_m".
+std::string flagOf(rfid::Field f) {
+    std::string s = "--" + std::string(rfid::columnName(f));
+    for (char& c : s)
+        if (c == '_') c = '-';
+    return s;
+}
+
+nlohmann::ordered_json recordJson(const rfid::TagRecord& t) {
+    nlohmann::ordered_json j;
+    j["element"] = std::string(toString(t.element));
+    if (t.kind != rfid::Kind::None) j["kind"] = std::string(toString(t.kind));
+    for (int i = 0; i < rfid::kFieldCount - 1; ++i)
+        if (const auto& v = t.dimension(rfid::Field(i))) j[std::string(rfid::columnName(rfid::Field(i)))] = *v;
+    if (t.openings) j["openings"] = *t.openings;
+    if (t.colour) j["colour"] = rfid::toHex(*t.colour);
+    if (t.position) {
+        j["x"] = t.position->x();
+        j["y"] = t.position->y();
+        j["z"] = t.position->z();
+    }
+    if (!t.label.empty()) j["label"] = t.label;
+    return j;
+}
+
+nlohmann::ordered_json epcJson(const rfid::EpcDecoded& d) {
+    nlohmann::ordered_json j;
+    j["hex"] = d.hex;
+    j["bits"] = d.bits;
+    j["scheme"] = std::string(toString(d.scheme));
+    j["pure_uri"] = d.pureUri;
+    j["tag_uri"] = d.tagUri;
+    if (d.scheme == rfid::EpcScheme::Raw) return j;
+    j["filter"] = d.filter;
+    j["partition"] = d.partition;
+    j["company_prefix"] = d.companyPrefix;
+    j["reference"] = d.reference;
+    if (!d.serial.empty()) j["serial"] = d.serial;
+    j["gs1"] = d.gs1Keys;
+    return j;
+}
+
+int runEncode(const TagsCommand& c) {
+    const std::string who = "scantag-cli tags encode: ";
+    rfid::TagRecord t;
+    const auto element = rfid::parseElement(c.element);
+    if (!element) {
+        printError(who + "--element: '" + c.element + "' is not an element (wall, floor, ceiling, opening, molding, "
+                                                       "column, table, wardrobe, chair, sofa)");
+        return 1;
+    }
+    t.element = *element;
+    const auto kind = rfid::parseKind(c.kind);
+    if (!kind) {
+        printError(who + "--kind: '" + c.kind + "' is not a kind");
+        return 1;
+    }
+    t.kind = *kind;
+    for (int i = 0; i < rfid::kFieldCount - 1; ++i)
+        if (c.dimOpts[i]->count() > 0) t.dimension(rfid::Field(i)) = c.dims[i];
+    if (c.openingsOpt->count() > 0) t.openings = c.openings;
+    if (c.colourOpt->count() > 0) {
+        t.colour = rfid::parseHexColour(c.colour);
+        if (!t.colour) {
+            printError(who + "--colour: '" + c.colour + "' is not a #rrggbb colour");
+            return 1;
+        }
+    }
+    if (!c.position.empty()) t.position = Eigen::Vector3d(c.position[0], c.position[1], c.position[2]);
+    t.label = c.label;
+    auto bytes = rfid::encodeTagPayload(t);
+    if (!bytes) {
+        printError(who + bytes.error().message);
+        return 1;
+    }
+    std::cout << rfid::toHexString(*bytes) << '\n';
+    return 0;
+}
+
+int runDecode(const TagsCommand& c) {
+    const std::string who = "scantag-cli tags decode: ";
+    auto bytes = rfid::parseHexBytes(c.hex, "payload hex");
+    if (!bytes) {
+        printError(who + bytes.error().message);
+        return 1;
+    }
+    auto t = rfid::decodeTagPayload(*bytes);
+    if (!t) {
+        printError(who + t.error().message);
+        return 1;
+    }
+    std::cout << recordJson(*t).dump() << '\n';
+    return 0;
+}
+
+int runEpc(const TagsCommand& c) {
+    auto d = rfid::decodeEpc(c.hex);
+    if (!d) {
+        printError("scantag-cli tags epc: " + d.error().message);
+        return 1;
+    }
+    std::cout << epcJson(*d).dump() << '\n';
+    return 0;
+}
+
+} // namespace
+
+std::shared_ptr<TagsCommand> addTagsCommand(CLI::App& app) {
+    auto c = std::make_shared<TagsCommand>();
+    c->tags = app.add_subcommand("tags", "RFID tags: encode/decode the user-memory payload, decode EPCs");
+    c->tags->require_subcommand(1);
+
+    c->encode = c->tags->add_subcommand("encode", "Print the user-memory payload (hex) for a tag given as flags");
+    c->encode->add_option("--element", c->element, "wall, floor, ceiling, opening, molding, column, table, wardrobe, chair, sofa")
+        ->required();
+    c->encode->add_option("--kind", c->kind, "door|window|closet|hole (opening), door|window|wall (molding), "
+                                             "cylinder|square (column), chair, sofa");
+    for (int i = 0; i < rfid::kFieldCount - 1; ++i) {
+        const auto f = rfid::Field(i);
+        c->dimOpts[i] = c->encode->add_option(flagOf(f), c->dims[i], std::string(rfid::columnName(f)));
+    }
+    c->openingsOpt = c->encode->add_option("--openings", c->openings, "Number of openings in a wall (0..255)");
+    c->colourOpt = c->encode->add_option("--colour", c->colour, "Colour as #rrggbb");
+    c->encode->add_option("--position", c->position, "Where the tag is stuck: X Y Z in metres")->expected(3);
+    c->labelOpt = c->encode->add_option("--label", c->label, "Short UTF-8 label (at most 128 bytes)");
+
+    c->decode = c->tags->add_subcommand("decode", "Print a user-memory payload (hex) as a JSON record");
+    c->decode->add_option("hex", c->hex, "Payload bytes in hex")->required();
+
+    c->epc = c->tags->add_subcommand("epc", "Decode a 96-bit EPC (SGTIN, SSCC, SGLN, GRAI, GIAI; others raw) as JSON");
+    c->epc->add_option("hex", c->hex, "EPC in hex (24 digits for EPC-96)")->required();
+    return c;
+}
+
+bool tagsChosen(const TagsCommand& c) { return c.tags && c.tags->parsed(); }
+
+int runTags(const TagsCommand& c) {
+    if (c.encode->parsed()) return runEncode(c);
+    if (c.decode->parsed()) return runDecode(c);
+    if (c.epc->parsed()) return runEpc(c);
+    return 2;
+}
+
+} // namespace scantag::cli
