@@ -21,11 +21,21 @@ endif()
 
 option(SCANTAG_BUILD_GUI "Build the Qt6 GUI and widgets" ON)
 option(SCANTAG_BUILD_TESTS "Build the tests" ON)
+# Fuzz build (preset "fuzz"): core and the libFuzzer targets only, with clang and sanitizers.
+option(SCANTAG_FUZZ "Build only scantag_core and the libFuzzer targets (needs clang)" OFF)
 
 include(cmake/ScanTagDeps.cmake)
 
 enable_testing()
+if(SCANTAG_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(core)
+add_subdirectory(plugins)
 add_subdirectory(app)
 include(cmake/SampleProject.cmake)
 if(SCANTAG_BUILD_GUI)

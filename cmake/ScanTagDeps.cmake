@@ -4,6 +4,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+if(SCANTAG_FUZZ)
+  return() # core and the fuzz targets need nothing more
+endif()
 
 # PCL's config finds VTK, whose GUISupportQt module drags in Qt5; Qt5 and Qt6 would both define the
 # versionless Qt::Core. We only use Qt6:: names, so neither may create versionless targets.
@@ -31,7 +34,7 @@ if(SCANTAG_BUILD_GUI)
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore
                RenderingOpenGL2 RenderingFreeType InteractionStyle FiltersSources)
 else()
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
 endif()
 
 if(SCANTAG_BUILD_TESTS)

@@ -20,6 +20,7 @@ function(scantag_add_test)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(plugins)
 add_subdirectory(app)
 if(SCANTAG_BUILD_GUI)
   add_subdirectory(widgets)

@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "core/io/ScanIO.h"
+#include "plugins/sdk/PluginHost.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +13,7 @@ void printError(const std::string& message) { std::cerr << message << '\n'; }
 int runInfo(const std::vector<std::string>& files) {
     int rc = 0;
     for (const auto& f : files) {
-        auto read = io::readScanFile(f);
+        auto read = plugins::applicationImporters().readFile(f);
         if (!read) {
             printError(read.error().describe());
             rc = 1; // keep going: one bad file must not hide the others

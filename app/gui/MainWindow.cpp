@@ -1,6 +1,7 @@
 #include "app/gui/MainWindow.h"
 
 #include "app/gui/SampleProject.h"
+#include "plugins/sdk/PluginHost.h"
 #include "widgets/panels/LogPanel.h"
 #include "widgets/panels/RegistrationPanel.h"
 #include "widgets/panels/ReviewPanel.h"
@@ -88,6 +89,20 @@ MainWindow::MainWindow(QWidget* parent)
     createStatusBar();
     wireSession();
     restoreWindowState();
+    logPlugins();
+}
+
+void MainWindow::logPlugins() {
+    plugins::PluginScan scan;
+    plugins::applicationImporters(&scan);
+    QStringList names;
+    for (const auto& p : scan.loaded) names << QString::fromStdString(p.name + " " + p.version);
+    if (names.isEmpty())
+        logPanel_->addMessage(LogLevel::Error, tr("Plugins"), tr("No importer plugins found: no scan file can be opened"));
+    else
+        logPanel_->addMessage(LogLevel::Info, tr("Plugins"), tr("Importers: %1").arg(names.join(QStringLiteral(", "))));
+    for (const auto& why : scan.refused)
+        logPanel_->addMessage(LogLevel::Warning, tr("Plugins"), tr("Refused %1").arg(QString::fromStdString(why)));
 }
 
 MainWindow::~MainWindow() {
@@ -221,6 +236,8 @@ void MainWindow::wireSession() {
         stack_->setCurrentWidget(scans_->empty() ? static_cast<QWidget*>(welcome_) : view_);
     });
     connect(scansPanel_, &widgets::ScansPanel::removeRequested, scans_, &widgets::ScanCollection::remove);
+    connect(scansPanel_, &widgets::ScansPanel::visibilityToggled, view_,
+            [this](int row, bool visible) { view_->setScanVisible(std::size_t(row), visible); });
     connect(view_, &widgets::PointCloudView::colourModeChanged, this, [this](ColourMode mode) {
         for (const ColourChoice& c : kColourChoices)
             if (c.mode == mode) colourAction(QString::fromLatin1(c.objectName))->setChecked(true);
@@ -265,7 +282,7 @@ void MainWindow::openPaths(const QStringList& paths) {
                                            : tr("Opening %n inputs", nullptr, int(paths.size()));
     logPanel_->addMessage(LogLevel::Info, tr("Open"), paths.join(QStringLiteral(", ")));
     runner_->run(
-        name, [inputs](const TaskContext& ctx) { return widgets::loadScanInputs(inputs, ctx); },
+        name, [inputs](const TaskContext& ctx) { return widgets::loadScanInputs(inputs, plugins::applicationImporters(), ctx); },
         [this](Result<widgets::LoadedScans> result) {
             if (!result) return; // the runner's taskFinished already logged the error or the cancel
             QStringList problems;
@@ -296,7 +313,7 @@ void MainWindow::openSampleProject() {
 void MainWindow::chooseAndOpenScans() {
     const QStringList files = QFileDialog::getOpenFileNames(
         this, tr("Open scans"), QString(),
-        tr("Scans and projects (*.ply *.ptx *.json);;PLY scans (*.ply);;PTX scans (*.ptx);;Project (model.json);;All files (*)"));
+        QString::fromStdString(plugins::applicationImporters().fileDialogFilter()) + tr(";;Project (model.json)"));
     openPaths(files);
 }
 

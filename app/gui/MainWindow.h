@@ -63,6 +63,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    void logPlugins();
     void createCentral();
     QDockWidget* addPanelDock(QWidget* panel, const QString& title, const QString& objectName, Qt::DockWidgetArea area);
     void createDocks();

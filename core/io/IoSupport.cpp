@@ -20,7 +20,7 @@ Error fileError(ErrorCode code, std::string_view reader, const fs::path& file, s
     return makeError(code, std::move(msg));
 }
 
-Result<FileBytes> readWholeFile(const fs::path& file, std::string_view reader) {
+Status checkReadableFile(const fs::path& file, std::string_view reader) {
     std::error_code ec;
     const fs::file_status st = fs::status(file, ec);
     if (st.type() == fs::file_type::not_found)
@@ -28,6 +28,11 @@ Result<FileBytes> readWholeFile(const fs::path& file, std::string_view reader) {
     if (ec) return fileError(ErrorCode::IoError, reader, file, {}, "cannot stat: " + ec.message());
     if (st.type() == fs::file_type::directory)
         return fileError(ErrorCode::IoError, reader, file, {}, "is a directory, not a file");
+    return {};
+}
+
+Result<FileBytes> readWholeFile(const fs::path& file, std::string_view reader) {
+    if (auto st = checkReadableFile(file, reader); !st) return st.error();
 
     // "rb": no newline translation, so byte offsets in errors are true file offsets.
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);

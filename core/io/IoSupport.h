@@ -24,6 +24,8 @@ struct FileBytes {
 // NotFound when the path does not exist, IoError when it is a directory or the OS refuses the read.
 // `reader` names the caller, e.g. "PLY reader".
 Result<FileBytes> readWholeFile(const std::filesystem::path& file, std::string_view reader);
+// The same checks without reading: NotFound (the message holds the full path), IoError.
+Status checkReadableFile(const std::filesystem::path& file, std::string_view reader);
 
 // "PLY reader: room.ply: byte 120: <what>" (position may be empty).
 Error fileError(ErrorCode code, std::string_view reader, const std::filesystem::path& file, std::string_view position,

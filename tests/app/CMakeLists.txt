@@ -7,7 +7,11 @@ add_dependencies(test_cli scantag-cli scantag-sim)
 if(SCANTAG_BUILD_GUI)
   scantag_add_test(NAME test_gui_shell LABEL gui
     SOURCES test_gui_qtapp.cpp test_gui_taskrunner.cpp test_gui_mainwindow.cpp test_gui_project.cpp GuiTestFiles.h
-    LIBS scantag::gui_app scantag::widgets scantag_resources Qt6::Test)
+    LIBS scantag::gui_app scantag::plugins scantag::widgets scantag_resources Qt6::Test)
   target_include_directories(test_gui_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 # --- end GUI shell tests ---
+
+# --- scantag-cli tags (h-rfid) ---
+scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_tags scantag-cli)

@@ -1,6 +1,5 @@
 #include "widgets/shell/ScanLoader.h"
 
-#include "core/io/ScanIO.h"
 #include "core/model/Model.h"
 
 #include <algorithm>
@@ -21,10 +20,12 @@ struct FileJob {
     std::size_t inputIndex = 0;
 };
 
-bool isScanExtension(const fs::path& p) {
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".ply" || ext == ".ptx";
+bool isScanExtension(const fs::path& p, const io::ImporterRegistry& importers) {
+    const std::string ext = io::lowerExtension(p);
+    for (const auto& imp : importers.importers())
+        for (const auto& e : imp->info().extensions)
+            if (e == ext) return true;
+    return false;
 }
 
 bool isManifest(const fs::path& p) {
@@ -49,7 +50,8 @@ void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJ
     for (auto& e : manifest->scans) jobs.push_back({model::resolveScanFile(modelFile, e), e, inputIndex});
 }
 
-std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, LoadedScans& out, const TaskContext& ctx) {
+std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, const io::ImporterRegistry& importers, LoadedScans& out,
+                             const TaskContext& ctx) {
     std::vector<FileJob> jobs;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const fs::path& in = inputs[i];
@@ -61,10 +63,10 @@ std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, LoadedScans& 
             }
             std::vector<fs::path> files;
             for (const auto& de : fs::directory_iterator(in, ec))
-                if (de.is_regular_file(ec) && isScanExtension(de.path())) files.push_back(de.path());
+                if (de.is_regular_file(ec) && isScanExtension(de.path(), importers)) files.push_back(de.path());
             std::sort(files.begin(), files.end());
             if (files.empty())
-                out.problems.push_back(makeError(ErrorCode::NotFound, in.string() + ": folder has no model.json and no .ply/.ptx files"));
+                out.problems.push_back(makeError(ErrorCode::NotFound, in.string() + ": folder has no model.json and no scan files"));
             for (auto& f : files) jobs.push_back({f, std::nullopt, i});
         } else if (isManifest(in)) {
             addManifest(in, i, jobs, out, ctx);
@@ -101,10 +103,11 @@ void finishScans(std::vector<Scan>& scans, const FileJob& job, LoadedScans& out,
 
 } // namespace
 
-Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const TaskContext& ctx) {
+Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const io::ImporterRegistry& importers,
+                                   const TaskContext& ctx) {
     const auto cancelled = [] { return makeError(ErrorCode::Cancelled, "open scans: cancelled"); };
     LoadedScans out;
-    const std::vector<FileJob> jobs = planJobs(inputs, out, ctx);
+    const std::vector<FileJob> jobs = planJobs(inputs, importers, out, ctx);
     std::set<std::size_t> openedInputs;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
         if (ctx.cancelled()) return cancelled();
@@ -112,7 +115,7 @@ Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const Ta
         const TaskContext sub = ctx.sub(double(j) / double(jobs.size()), double(j + 1) / double(jobs.size()));
         Result<io::ReadOutcome> read = makeError(ErrorCode::Internal, job.file.string() + ": not read");
         try {
-            read = io::readScanFile(job.file, sub);
+            read = importers.readFile(job.file, sub);
         } catch (const std::exception& e) {
             read = makeError(ErrorCode::Internal, job.file.string() + ": reader threw: " + e.what());
         }

@@ -1,13 +1,15 @@
 #pragma once
 // loadScanInputs: what File > Open and the command line hand to a task. Each input is
-//  - a scan file (PLY, PTX; read by scantag::io::readScanFile),
+//  - a scan file in any format the registry's importers read,
 //  - a model.json, whose listed scans are read and given their world_from_scan, or
-//  - a folder: its model.json if it has one, otherwise every .ply/.ptx in it, in name order.
+//  - a folder: its model.json if it has one, otherwise every file in it with an extension an
+//    importer claims, in name order.
 // Qt-free and reentrant; runs on a worker thread. Progress spans all files. A file that fails is
 // reported in `problems` (the message names the file) and the others still load. The only
 // failure of the whole call is Error{Cancelled}, when ctx's stop is requested; then nothing is kept.
 #include "core/base/Result.h"
 #include "core/geometry/Scan.h"
+#include "core/io/ImporterRegistry.h"
 #include "core/tasks/TaskContext.h"
 
 #include <filesystem>
@@ -22,6 +24,8 @@ struct LoadedScans {
     std::vector<std::filesystem::path> openedInputs; // inputs that gave at least one scan, for Recent files
 };
 
-Result<LoadedScans> loadScanInputs(const std::vector<std::filesystem::path>& inputs, const TaskContext& ctx);
+// `importers` must outlive the call (the application's registry lives for the whole run).
+Result<LoadedScans> loadScanInputs(const std::vector<std::filesystem::path>& inputs, const io::ImporterRegistry& importers,
+                                   const TaskContext& ctx);
 
 } // namespace scantag::widgets

@@ -1,0 +1,153 @@
+#include "plugins/sdk/PluginHost.h"
+
+#include "plugins/sdk/ImporterPlugin.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QLibrary>
+#include <QPluginLoader>
+
+#include <cstdlib>
+#include <mutex>
+
+namespace scantag::plugins {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The metadata contract, checked on the JSON alone so a bad plugin's code never runs.
+bool readMetadata(const QJsonObject& full, PluginRecord& out, std::string& why) {
+    if (full.value("IID").toString() != QStringLiteral(ScanTagImporterPlugin_iid)) {
+        why = "not a ScanTag importer plugin (IID '" + full.value("IID").toString().toStdString() + "')";
+        return false;
+    }
+    const QJsonObject md = full.value("MetaData").toObject();
+    for (const char* key : {"id", "name", "version"}) {
+        if (!md.value(key).isString() || md.value(key).toString().isEmpty()) {
+            why = std::string("metadata lacks a \"") + key + "\" string";
+            return false;
+        }
+    }
+    const QJsonArray exts = md.value("extensions").toArray();
+    if (exts.isEmpty()) {
+        why = "metadata lists no \"extensions\"";
+        return false;
+    }
+    out.id = md.value("id").toString().toStdString();
+    out.name = md.value("name").toString().toStdString();
+    out.version = md.value("version").toString().toStdString();
+    out.extensions.clear();
+    for (const auto& e : exts) {
+        if (!e.isString() || e.toString().isEmpty()) {
+            why = "metadata \"extensions\" holds a non-string";
+            return false;
+        }
+        out.extensions.push_back(e.toString().toStdString());
+    }
+    return true;
+}
+
+void adopt(QObject* instance, const PluginRecord& rec, io::ImporterRegistry& registry, PluginScan& scan) {
+    auto* plugin = qobject_cast<ImporterPlugin*>(instance);
+    if (!plugin) {
+        scan.refused.push_back(rec.origin + ": does not implement the importer interface");
+        return;
+    }
+    auto importers = plugin->createImporters();
+    if (importers.empty()) {
+        scan.refused.push_back(rec.origin + ": created no importer");
+        return;
+    }
+    for (auto& imp : importers) {
+        if (!imp || imp->info().id != rec.id) {
+            scan.refused.push_back(rec.origin + ": importer id '" + (imp ? imp->info().id : std::string("null")) +
+                                   "' differs from the metadata id '" + rec.id + "'");
+            return;
+        }
+    }
+    for (auto& imp : importers) {
+        if (auto st = registry.add(std::move(imp)); !st) {
+            scan.refused.push_back(rec.origin + ": " + st.error().message);
+            return;
+        }
+    }
+    scan.loaded.push_back(rec);
+}
+
+} // namespace
+
+std::vector<fs::path> defaultPluginFolders() {
+    std::vector<fs::path> out;
+    if (const char* env = std::getenv("SCANTAG_PLUGIN_PATH")) {
+        std::string s(env);
+        std::size_t start = 0;
+        while (start <= s.size()) {
+            const std::size_t end = s.find(':', start);
+            const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+            if (!part.empty()) out.emplace_back(part);
+            if (end == std::string::npos) break;
+            start = end + 1;
+        }
+    }
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) out.push_back(exe.parent_path().parent_path() / "lib" / "scantag" / "plugins");
+    return out;
+}
+
+PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector<fs::path>& folders) {
+    PluginScan scan;
+    for (const QStaticPlugin& sp : QPluginLoader::staticPlugins()) {
+        PluginRecord rec;
+        rec.origin = "static plugin " + sp.metaData().value("className").toString().toStdString();
+        std::string why;
+        if (sp.metaData().value("IID").toString() != QStringLiteral(ScanTagImporterPlugin_iid)) continue; // someone else's
+        if (!readMetadata(sp.metaData(), rec, why)) {
+            scan.refused.push_back(rec.origin + ": " + why);
+            continue;
+        }
+        adopt(sp.instance(), rec, registry, scan);
+    }
+    for (const fs::path& folder : folders) {
+        QDir dir(QString::fromStdString(folder.string()));
+        if (!dir.exists()) continue;
+        for (const QString& name : dir.entryList(QDir::Files, QDir::Name)) {
+            const QString path = dir.absoluteFilePath(name);
+            if (!QLibrary::isLibrary(path)) continue;
+            QPluginLoader loader(path);
+            PluginRecord rec;
+            rec.origin = path.toStdString();
+            std::string why;
+            // metaData() reads the JSON embedded in the library without running any of its code.
+            const QJsonObject md = loader.metaData();
+            if (md.isEmpty()) {
+                scan.refused.push_back(rec.origin + ": no plugin metadata (" + loader.errorString().toStdString() + ")");
+                continue;
+            }
+            if (!readMetadata(md, rec, why)) {
+                scan.refused.push_back(rec.origin + ": " + why);
+                continue;
+            }
+            QObject* instance = loader.instance();
+            if (!instance) {
+                scan.refused.push_back(rec.origin + ": cannot load: " + loader.errorString().toStdString());
+                continue;
+            }
+            adopt(instance, rec, registry, scan);
+        }
+    }
+    return scan;
+}
+
+const io::ImporterRegistry& applicationImporters(PluginScan* scanOut) {
+    static io::ImporterRegistry registry;
+    static PluginScan scan;
+    static std::once_flag once;
+    std::call_once(once, [] { scan = loadImporterPlugins(registry, defaultPluginFolders()); });
+    if (scanOut) *scanOut = scan;
+    return registry;
+}
+
+} // namespace scantag::plugins

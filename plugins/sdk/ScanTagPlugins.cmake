@@ -1,0 +1,30 @@
+# scantag_add_importer_plugin(ID id CLASS ClassName NAME "Name" VERSION v EXTENSIONS ext...
+#                             [SOURCES file.cpp ...])
+# Declares an importer plugin once: generates its metadata JSON and, without SOURCES, the plugin
+# class wrapping scantag_core's built-in importer of that id. Builds a static Qt plugin and records
+# it for the generated Q_IMPORT_PLUGIN list (scantag_plugins).
+function(scantag_add_importer_plugin)
+  cmake_parse_arguments(P "" "ID;CLASS;NAME;VERSION" "EXTENSIONS;SOURCES" ${ARGN})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${P_ID})
+  list(TRANSFORM P_EXTENSIONS PREPEND "\"" OUTPUT_VARIABLE quoted)
+  list(TRANSFORM quoted APPEND "\"")
+  list(JOIN quoted ", " ext_json)
+  file(WRITE ${dir}/${P_CLASS}.json.tmp
+    "{\"id\": \"${P_ID}\", \"name\": \"${P_NAME}\", \"version\": \"${P_VERSION}\", \"extensions\": [${ext_json}], \"kind\": \"importer\"}\n")
+  file(COPY_FILE ${dir}/${P_CLASS}.json.tmp ${dir}/${P_CLASS}.json ONLY_IF_DIFFERENT)
+  set(sources ${P_SOURCES})
+  if(NOT sources)
+    set(PLUGIN_ID ${P_ID})
+    set(PLUGIN_CLASS ${P_CLASS})
+    configure_file(${SCANTAG_PLUGIN_SDK_DIR}/BuiltinImporterPlugin.cpp.in ${dir}/${P_CLASS}.cpp @ONLY)
+    set(sources ${dir}/${P_CLASS}.cpp)
+  endif()
+  set(target scantag_plugin_${P_ID})
+  add_library(${target} STATIC ${sources})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PRIVATE ${dir})
+  target_compile_definitions(${target} PRIVATE QT_STATICPLUGIN)
+  target_link_libraries(${target} PRIVATE scantag::plugin_sdk)
+  set_property(GLOBAL APPEND PROPERTY SCANTAG_STATIC_PLUGINS ${P_CLASS})
+  set_property(GLOBAL APPEND PROPERTY SCANTAG_STATIC_PLUGIN_TARGETS ${target})
+endfunction()

@@ -1,0 +1,82 @@
+// The plugin host: static built-ins load, shared plugins are checked on their metadata before they
+// are instantiated, and everything reads through the one registry.
+#include "plugins/sdk/PluginHost.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+using namespace scantag;
+namespace fs = std::filesystem;
+
+namespace {
+bool refusedFor(const plugins::PluginScan& scan, const std::string& file, const std::string& reason) {
+    return std::any_of(scan.refused.begin(), scan.refused.end(), [&](const std::string& r) {
+        return r.find(file) != std::string::npos && r.find(reason) != std::string::npos;
+    });
+}
+} // namespace
+
+TEST(PluginHost, StaticBuiltinsLoadWithTheirMetadata) {
+    io::ImporterRegistry reg;
+    auto scan = plugins::loadImporterPlugins(reg, {});
+    EXPECT_TRUE(scan.refused.empty()) << scan.refused.front();
+    ASSERT_NE(reg.find("ply"), nullptr);
+    ASSERT_NE(reg.find("ptx"), nullptr);
+    auto ply = std::find_if(scan.loaded.begin(), scan.loaded.end(), [](const auto& r) { return r.id == "ply"; });
+    ASSERT_NE(ply, scan.loaded.end());
+    EXPECT_EQ(ply->extensions, std::vector<std::string>{"ply"});
+    EXPECT_EQ(ply->origin.rfind("static plugin", 0), 0u);
+    auto r = reg.readFile(fs::path(SCANTAG_SHARED_DATA) / "ptx/pdal/1.2-with-color.ptx");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    EXPECT_EQ(r->format, "ptx");
+}
+
+TEST(PluginHost, SharedPluginsAreCheckedBeforeTheyAreInstantiated) {
+    io::ImporterRegistry reg;
+    auto scan = plugins::loadImporterPlugins(reg, {fs::path(SCANTAG_TEST_PLUGIN_DIR)});
+    // The good one is in; its format reads through the registry like any other.
+    ASSERT_NE(reg.find("toy"), nullptr);
+    const fs::path file = fs::path(SCANTAG_TEST_TMP) / "three.toy";
+    std::ofstream(file) << "TOY\n1 2 3\n4 5 6\n7 8 9";
+    auto r = reg.readFile(file);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    EXPECT_EQ(r->scans.at(0).cloud.size(), 3u);
+    // Bad metadata: refused with the reason (and never constructed: its constructor aborts).
+    EXPECT_TRUE(refusedFor(scan, "toy_bad_metadata", "no \"extensions\"")) << ::testing::PrintToString(scan.refused);
+    EXPECT_TRUE(refusedFor(scan, "toy_wrong_id", "differs from the metadata id")) << ::testing::PrintToString(scan.refused);
+    EXPECT_EQ(reg.find("toy-other"), nullptr);
+    EXPECT_TRUE(refusedFor(scan, "not_a_plugin", "no plugin metadata")) << ::testing::PrintToString(scan.refused);
+}
+
+TEST(PluginHost, DuplicateIdsAreRefused) {
+    io::ImporterRegistry reg;
+    auto first = plugins::loadImporterPlugins(reg, {});
+    auto second = plugins::loadImporterPlugins(reg, {}); // the same static plugins again
+    EXPECT_TRUE(second.loaded.empty());
+    EXPECT_FALSE(second.refused.empty());
+    EXPECT_NE(second.refused.front().find("second importer with id"), std::string::npos);
+}
+
+TEST(PluginHost, RigLogsAreChosenByTheirFirstLineNotTheirCsvExtension) {
+    io::ImporterRegistry reg;
+    (void)plugins::loadImporterPlugins(reg, {});
+    const fs::path samples = fs::path(SCANTAG_SOURCE_DIR) / "docs/formats/samples";
+    auto rot = reg.readFile(samples / "rig_rotating_sample.csv");
+    ASSERT_TRUE(rot.ok()) << rot.error().describe();
+    EXPECT_EQ(rot->format, "rig-rotating-platform");
+    EXPECT_GT(rot->scans.at(0).cloud.size(), 0u);
+    auto trolley = reg.readFile(samples / "rig_trolley_sample.csv");
+    ASSERT_TRUE(trolley.ok()) << trolley.error().describe();
+    EXPECT_EQ(trolley->format, "rig-trolley");
+    // A plain CSV of something else is not claimed by the rig importers.
+    const fs::path other = fs::path(SCANTAG_TEST_TMP) / "not_a_rig.csv";
+    std::ofstream(other) << "a,b,c\n1,2,3\n";
+    const io::Importer* chosen = nullptr;
+    {
+        std::string head = "a,b,c\n1,2,3\n";
+        chosen = reg.choose(other, head);
+    }
+    EXPECT_TRUE(chosen == nullptr || chosen->info().id.rfind("rig-", 0) != 0);
+}
