@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev nlohmann-json3-dev libtbb-dev
   libcli11-dev libspdlog-dev libfmt-dev libzstd-dev liblz4-dev libnanoflann-dev
   xvfb xauth libgl1-mesa-dri
+  clang libclang-rt-14-dev
 )
 
 missing=()
