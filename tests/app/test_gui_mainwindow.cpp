@@ -141,6 +141,14 @@ TEST(GuiMainWindow, ProjectFolderLoadsScansWithTheirPoses) {
     EXPECT_EQ(scans[1]->name, "Station B");
     EXPECT_TRUE(scans[1]->worldFromScan.translation().isApprox(Eigen::Vector3d(5, -2, 0.5)));
     EXPECT_TRUE(logHas(win.logPanel(), "Error", "missing.ply"));
+    // The panel shows each pose, and its check boxes hide and show scans in the view.
+    EXPECT_EQ(win.scansPanel()->cellText(0, 5), "identity");
+    EXPECT_EQ(win.scansPanel()->cellText(1, 5), QString::fromUtf8("(5.000, -2.000, 0.500) m, yaw 0.00°"));
+    win.scansPanel()->table()->item(1, 0)->setCheckState(Qt::Unchecked);
+    EXPECT_FALSE(win.view()->isScanVisible(1));
+    EXPECT_EQ(win.view()->drawnPointCount(), 300u);
+    win.scansPanel()->table()->item(1, 0)->setCheckState(Qt::Checked);
+    EXPECT_TRUE(win.view()->isScanVisible(1));
     // Removing a scan through the panel updates the collection and the view.
     win.scansPanel()->table()->selectRow(0);
     win.scansPanel()->removeButton()->click();

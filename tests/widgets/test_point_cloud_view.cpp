@@ -291,3 +291,23 @@ TEST_F(ViewTest, ScanPoseMovesTheDrawing) {
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->world.x(), 1.3, pickToleranceM());
 }
+
+TEST_F(ViewTest, HiddenScansAreNeitherDrawnNorPicked) {
+    loadScene();
+    view->viewFront();
+    const Eigen::Vector3d onWall(-0.3025, 1.0, 0.4025);
+    const QPoint pixel = at(onWall.x(), onWall.y(), onWall.z());
+    QImage before = shot("hidden_before.png");
+    EXPECT_GT(fractionMatching(before, pixel, 2, isGreen), kMostly);
+    view->setScanVisible(1, false); // the wall
+    EXPECT_FALSE(view->isScanVisible(1));
+    EXPECT_TRUE(view->isScanVisible(0));
+    EXPECT_LT(view->drawnPointCount(), view->pointCount());
+    QImage after = shot("hidden_after.png");
+    EXPECT_LT(fractionMatching(after, pixel, 2, isGreen), 0.05);
+    const auto hit = view->pickAt(pixel);
+    EXPECT_TRUE(!hit || hit->scanIndex == 0); // the wall cannot be picked; at most the floor behind
+    view->setScanVisible(1, true);
+    EXPECT_EQ(view->drawnPointCount(), view->pointCount());
+    view->setScanVisible(7, false); // out of range: ignored
+}

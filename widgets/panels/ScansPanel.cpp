@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace scantag::widgets {
 
@@ -17,8 +18,8 @@ ScansPanel::ScansPanel(QWidget* parent)
       remove_(new QPushButton(tr("Remove"), this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    table_->setColumnCount(5);
-    table_->setHorizontalHeaderLabels({tr("Name"), tr("File"), tr("Points"), tr("Fields"), tr("Grid")});
+    table_->setColumnCount(6);
+    table_->setHorizontalHeaderLabels({tr("Name"), tr("File"), tr("Points"), tr("Fields"), tr("Grid"), tr("Pose")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -37,6 +38,9 @@ ScansPanel::ScansPanel(QWidget* parent)
 
     connect(table_, &QTableWidget::itemSelectionChanged, this,
             [this] { remove_->setEnabled(!table_->selectionModel()->selectedRows().isEmpty()); });
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() == 0 && !filling_) emit visibilityToggled(item->row(), item->checkState() == Qt::Checked);
+    });
     connect(remove_, &QPushButton::clicked, this, [this] {
         std::vector<int> rows;
         for (const auto& idx : table_->selectionModel()->selectedRows()) rows.push_back(idx.row());
@@ -46,7 +50,24 @@ ScansPanel::ScansPanel(QWidget* parent)
     setScans({});
 }
 
+namespace {
+// "identity", or the translation and the heading: levelled scanners differ by a yaw, so that is
+// what an operator checks; a tilt shows as a non-zero roll/pitch remark.
+QString poseText(const Eigen::Isometry3d& pose) {
+    if (pose.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) return QObject::tr("identity");
+    const Eigen::Vector3d t = pose.translation();
+    const Eigen::Vector3d x = pose.linear().col(0);
+    const double yawDeg = std::atan2(x.y(), x.x()) * 180.0 / M_PI;
+    const double tiltDeg = std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+    QString text = QStringLiteral("(%1, %2, %3) m, yaw %4°").arg(t.x(), 0, 'f', 3).arg(t.y(), 0, 'f', 3).arg(t.z(), 0, 'f', 3)
+                       .arg(yawDeg, 0, 'f', 2);
+    if (tiltDeg > 0.01) text += QObject::tr(", tilt %1°").arg(tiltDeg, 0, 'f', 2);
+    return text;
+}
+} // namespace
+
 void ScansPanel::setScans(const std::vector<std::shared_ptr<const Scan>>& scans) {
+    filling_ = true;
     table_->clearContents();
     table_->setRowCount(int(scans.size()));
     const QLocale locale;
@@ -61,11 +82,16 @@ void ScansPanel::setScans(const std::vector<std::shared_ptr<const Scan>>& scans)
                                  : tr("unorganised");
         const QString file = QString::fromStdString(s.sourceFile.filename().string());
         const QStringList cells{QString::fromStdString(s.name), file, locale.toString(qulonglong(s.cloud.size())),
-                                fields.join(' '), grid};
+                                fields.join(' '), grid, poseText(s.worldFromScan)};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (c == 1) item->setToolTip(QString::fromStdString(s.sourceFile.string()));
             if (c == 2) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            if (c == 0) {
+                item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+                item->setCheckState(Qt::Checked);
+                item->setToolTip(tr("Show or hide this scan in the 3D view"));
+            }
             table_->setItem(r, c, item);
         }
     }
@@ -75,6 +101,7 @@ void ScansPanel::setScans(const std::vector<std::shared_ptr<const Scan>>& scans)
     else
         summary_->setText(tr("%n scan(s), %1 points", nullptr, int(scans.size())).arg(locale.toString(qulonglong(total))));
     remove_->setEnabled(false);
+    filling_ = false;
 }
 
 int ScansPanel::rowCount() const { return table_->rowCount(); }

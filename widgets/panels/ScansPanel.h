@@ -1,7 +1,8 @@
 #pragma once
-// ScansPanel: a table of the open scans (name, file, points, fields, grid rows x cols or
-// "unorganised") with a Remove button for the selected rows. It only displays; removal is a
-// request (removeRequested) that the owner of the scans carries out. GUI thread only.
+// ScansPanel: a table of the open scans (name with a visibility check box, file, points, fields,
+// grid rows x cols or "unorganised", pose) with a Remove button for the selected rows. It only
+// displays; removal and visibility are requests (removeRequested, visibilityToggled) that their
+// owners carry out. GUI thread only.
 #include "core/geometry/Scan.h"
 
 #include <QWidget>
@@ -23,17 +24,19 @@ public:
     void setScans(const std::vector<std::shared_ptr<const scantag::Scan>>& scans);
 
     int rowCount() const;
-    QString cellText(int row, int column) const; // columns: 0 name, 1 file, 2 points, 3 fields, 4 grid
+    QString cellText(int row, int column) const; // columns: 0 name, 1 file, 2 points, 3 fields, 4 grid, 5 pose
     QTableWidget* table() const { return table_; }
     QPushButton* removeButton() const { return remove_; }
 
 signals:
     void removeRequested(std::vector<int> rows);
+    void visibilityToggled(int row, bool visible);
 
 private:
     QTableWidget* table_;
     QLabel* summary_;
     QPushButton* remove_;
+    bool filling_ = false; // setScans() sets check boxes; those are not user toggles
 };
 
 } // namespace scantag::widgets

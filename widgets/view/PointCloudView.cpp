@@ -206,6 +206,16 @@ void PointCloudView::setScanPose(std::size_t scanIndex, const Eigen::Isometry3d&
     update();
 }
 
+void PointCloudView::setScanVisible(std::size_t scanIndex, bool visible) {
+    if (scanIndex >= d_->layers.size() || !d_->layers[scanIndex]) return;
+    d_->layers[scanIndex]->setVisible(visible);
+    update();
+}
+
+bool PointCloudView::isScanVisible(std::size_t scanIndex) const {
+    return scanIndex < d_->layers.size() && d_->layers[scanIndex] && d_->layers[scanIndex]->visible();
+}
+
 void PointCloudView::setColourMode(ColourMode mode) {
     if (mode == d_->mode) return;
     d_->mode = mode;
@@ -253,7 +263,7 @@ std::optional<PickResult> PointCloudView::pickAt(QPoint widgetPixel, int radiusP
     std::vector<view::PickTarget> targets;
     std::vector<int> scanOfTarget;
     for (std::size_t i = 0; i < d_->layers.size(); ++i) {
-        if (!d_->layers[i]) continue;
+        if (!d_->layers[i] || !d_->layers[i]->visible()) continue;
         targets.push_back({&d_->layers[i]->scan().cloud, d_->layers[i]->viewLocalFromCloud()});
         scanOfTarget.push_back(int(i));
     }

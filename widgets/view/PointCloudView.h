@@ -49,6 +49,9 @@ public:
     // Overrides the pose one scan is drawn (and picked) with, e.g. while the user aligns it; cheap,
     // no data is re-uploaded except in Height mode (colours depend on world z). Out of range: ignored.
     void setScanPose(std::size_t scanIndex, const Eigen::Isometry3d& worldFromScan);
+    // Hides or shows one scan; a hidden scan is neither drawn nor picked. Reset by setScans().
+    void setScanVisible(std::size_t scanIndex, bool visible);
+    bool isScanVisible(std::size_t scanIndex) const;
 
     void setColourMode(ColourMode mode); // emits colourModeChanged when it changes
     ColourMode colourMode() const;

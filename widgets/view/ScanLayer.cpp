@@ -118,7 +118,7 @@ void ScanLayer::setLodIndices(std::vector<std::uint32_t> indices) {
     }
     if (lodIndices_.empty()) {
         lodShown_ = false;
-        fullActor_->SetVisibility(true);
+        fullActor_->SetVisibility(visible_);
         return;
     }
     const Cloud& cloud = scan_->cloud;
@@ -160,11 +160,19 @@ void ScanLayer::rebuildLodColours() {
 
 void ScanLayer::showLod(bool on) {
     lodShown_ = on && lodActor_;
-    fullActor_->SetVisibility(!lodShown_);
-    if (lodActor_) lodActor_->SetVisibility(lodShown_);
+    fullActor_->SetVisibility(visible_ && !lodShown_);
+    if (lodActor_) lodActor_->SetVisibility(visible_ && lodShown_);
 }
 
-std::size_t ScanLayer::drawnPointCount() const { return lodShown_ ? lodIndices_.size() : pointCount(); }
+void ScanLayer::setVisible(bool on) {
+    visible_ = on;
+    showLod(lodShown_);
+}
+
+std::size_t ScanLayer::drawnPointCount() const {
+    if (!visible_) return 0;
+    return lodShown_ ? lodIndices_.size() : pointCount();
+}
 
 void ScanLayer::setPointSize(float pointSizePx) {
     pointSizePx_ = pointSizePx;

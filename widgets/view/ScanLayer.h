@@ -45,6 +45,9 @@ public:
     bool hasLod() const { return !lodIndices_.empty(); }
     // Switches between the LOD actor and the full one (no-op without LOD).
     void showLod(bool on);
+    // A hidden layer draws nothing (neither actor) and is skipped by picking.
+    void setVisible(bool on);
+    bool visible() const { return visible_; }
     std::size_t drawnPointCount() const;
 
     void setPointSize(float pointSizePx);
@@ -60,6 +63,7 @@ private:
     std::vector<Rgb8> colours_;   // VTK's colour array points into this
     std::vector<std::uint32_t> lodIndices_;
     bool lodShown_ = false;
+    bool visible_ = true;
     float pointSizePx_ = 2.0f;
 
     vtkSmartPointer<vtkPolyData> fullData_;
