@@ -1,8 +1,9 @@
 #include "Commands.h"
 
-#include "core/io/ScanIO.h"
+#include "plugins/sdk/PluginHost.h"
 #include "core/model/Model.h"
 #include "core/registration/PickRegistration.h"
+#include "core/rfid/TagTableCsv.h"
 
 #include <fstream>
 #include <iostream>
@@ -12,25 +13,6 @@
 namespace scantag::cli {
 
 namespace {
-
-constexpr const char* kCanonicalTagHeader =
-    "epc,element,kind,length_m,width_m,height_m,depth_m,area_m2,volume_m3,leg_length_m,leg_separation_m,openings,"
-    "colour,x,y,z,label,rssi_dbm,antenna,read_count";
-
-// Until the RFID stage lands, a tag table is only checked and counted: no stage can match tags yet.
-Result<std::size_t> countTags(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return makeError(ErrorCode::NotFound, "tag table: " + file + ": cannot open");
-    std::string line;
-    if (!std::getline(in, line)) return makeError(ErrorCode::MalformedFile, "tag table: " + file + ": empty file");
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line != kCanonicalTagHeader)
-        return makeError(ErrorCode::MalformedFile, "tag table: " + file + ": line 1: header is not the canonical tag header");
-    std::size_t n = 0;
-    while (std::getline(in, line))
-        if (line.find_first_not_of(" \t\r") != std::string::npos) ++n;
-    return n;
-}
 
 std::string relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir) {
     std::error_code ec;
@@ -57,7 +39,7 @@ int runPipeline(const RunOptions& opt) {
     std::vector<Scan> scans;
     std::set<std::string> names;
     for (const auto& f : opt.scans) {
-        auto read = io::readScanFile(f, ctx);
+        auto read = plugins::applicationImporters().readFile(f, ctx);
         if (!read) { printError(read.error().describe()); return 1; }
         for (auto& s : read->scans) {
             if (!names.insert(s.name).second) {
@@ -90,9 +72,10 @@ int runPipeline(const RunOptions& opt) {
     }
 
     if (opt.tags) {
-        auto n = countTags(*opt.tags);
-        if (!n) { printError(n.error().describe()); return 1; }
-        std::cerr << "tags: " << *n << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+        // Checked and counted only: no stage matches tags to geometry in this version.
+        auto tags = rfid::readTagTable(*opt.tags);
+        if (!tags) { printError(tags.error().describe()); return 1; }
+        std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
     }
 
     std::error_code ec;

@@ -177,3 +177,24 @@ TEST(CliWithSimulator, InfoCountsAndRunRegistersTheRoom) {
     EXPECT_LT((pose->translation() - truth.translation()).norm(), 0.01);
     EXPECT_LT(Eigen::AngleAxisd(pose->linear().transpose() * truth.linear()).angle(), 0.005);
 }
+
+TEST(CliInfo, EveryImportedFormatThroughThePlugins) {
+    struct Case { const char* file; const char* format; std::size_t points; nlohmann::json grid; };
+    const Case cases[] = {
+        {"e57/pye57/pumpAVisualReferenceImage.e57", "e57", 155201, nlohmann::json::array({1074, 345})},
+        {"las/pdal/autzen_trim.las", "las-1.2-pf3", 110000, nullptr},
+        {"ptx/pdal/1.2-with-color.ptx", "ptx", 15 * 71, nlohmann::json::array({71, 15})},
+    };
+    for (const auto& c : cases) {
+        auto r = runProcess(kCli, {"info", (kData / c.file).string()});
+        ASSERT_EQ(r.exitCode, 0) << c.file << ": " << r.err;
+        auto j = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j["format"], c.format) << c.file;
+        if (c.points) EXPECT_EQ(j["scans"][0]["points"].get<std::size_t>(), c.points) << c.file;
+        EXPECT_EQ(j["scans"][0]["grid"], c.grid) << c.file;
+    }
+    auto laz = runProcess(kCli, {"info", (kData / "las/pdal/autzen_trim.laz").string()});
+    EXPECT_EQ(laz.exitCode, 1);
+    EXPECT_NE(laz.err.find("compressed LAS (LAZ) is not supported"), std::string::npos) << laz.err;
+    EXPECT_NE(laz.err.find("autzen_trim.laz"), std::string::npos) << laz.err;
+}
