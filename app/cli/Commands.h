@@ -2,9 +2,14 @@
 // scantag-cli subcommands. Each returns the process exit code: 0 success, 1 failure (one line on
 // stderr naming the file and the problem). Usage errors (exit 2) are CLI11's business in main.cpp.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace scantag::cli {
 
@@ -21,5 +26,12 @@ int runPipeline(const RunOptions& options);
 
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);
+
+// `tags encode|decode|epc` (TagsCommand.cpp; flags and output in docs/formats/tag-payload.md):
+// registers the subcommands on app; after parsing, runTags runs the one chosen.
+class TagsCommand;
+std::shared_ptr<TagsCommand> addTagsCommand(CLI::App& app);
+bool tagsChosen(const TagsCommand& command);
+int runTags(const TagsCommand& command);
 
 } // namespace scantag::cli

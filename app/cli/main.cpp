@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
 
+    const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
     try {
         if (*info) return scantag::cli::runInfo(infoFiles);
         if (*runCmd) return scantag::cli::runPipeline(run);
+        if (scantag::cli::tagsChosen(*tagsCmd)) return scantag::cli::runTags(*tagsCmd);
     } catch (const std::bad_alloc&) {
         scantag::cli::printError("scantag-cli: out of memory");
         return 1;
