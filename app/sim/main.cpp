@@ -1,5 +1,6 @@
 // scantag-sim: generate a furnished room from a seed, scan it from 2..4 set-ups and write the
 // survey folder. Exit codes: 0 ok, 1 failure (one line on stderr naming the problem), 2 usage.
+#include "core/sim/RigSimulator.h"
 #include "core/sim/SceneGenerator.h"
 #include "core/sim/SimulationOutputs.h"
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     int scans = 3;
     double stepDeg = 0.2, noiseMm = 3.0, pickNoiseMm = 2.0;
     bool noFurniture = false, quiet = false;
+    std::string rig = "none";
     app.add_option("--out", outDir, "Output folder (created if missing)")->required();
     app.add_option("--seed", seed, "Scene seed; the same seed gives identical output");
     app.add_option("--layout", layoutText, "Room layout")->check(CLI::IsMember({"rect", "L", "skew"}));
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
     app.add_option("--formats", formats, "Scan file formats, comma separated: ptx, ply");
     app.add_flag("--no-furniture", noFurniture, "Empty room: walls, openings, targets only");
     app.add_flag("--quiet", quiet, "No progress on stderr");
+    app.add_option("--rig", rig, "Also write raw 2D-LiDAR rig logs (rig_rotating.csv, rig_trolley.csv)")
+        ->check(CLI::IsMember({"none", "rotating", "trolley", "both"}));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -84,6 +88,20 @@ int main(int argc, char** argv) {
     if (!simulated) return fail(simulated.error());
     if (Status st = sim::writeSimulation(outDir, *scene, scanOptions, *simulated, out, ctx.sub(0.7, 1.0)); !st)
         return fail(st.error());
+
+    // After the survey folder, so the other outputs are the same with and without --rig.
+    if (rig == "rotating" || rig == "both") {
+        auto log = sim::simulateRotatingPlatformLog(*scene, sim::RotatingRigOptions{});
+        if (!log) return fail(log.error());
+        if (Status st = sim::writeRigLog(std::filesystem::path(outDir) / "rig_rotating.csv", *log); !st) return fail(st.error());
+        std::printf("scantag-sim: rig_rotating.csv, %zu returns\n", log->truthWorld.size());
+    }
+    if (rig == "trolley" || rig == "both") {
+        auto log = sim::simulateTrolleyLog(*scene, sim::TrolleyRigOptions{});
+        if (!log) return fail(log.error());
+        if (Status st = sim::writeRigLog(std::filesystem::path(outDir) / "rig_trolley.csv", *log); !st) return fail(st.error());
+        std::printf("scantag-sim: rig_trolley.csv, %zu returns\n", log->truthWorld.size());
+    }
 
     std::size_t points = 0;
     for (const auto& s : *simulated) points += s.cloud.size();
