@@ -17,6 +17,9 @@ set(core_io_sources
   io/PtxReader.cpp
   io/PtxWriter.cpp
   io/ScanIO.cpp
+  io/Importer.cpp
+  io/ImporterRegistry.cpp
+  io/BuiltinImporters.cpp
 )
 
 # --- sim (scene simulator) ---
@@ -54,8 +57,58 @@ set(core_pipeline_sources
   registration/PickRegistration.cpp
 )
 
+# --- io: 2D-LiDAR rigs (h-rig) ---
+list(APPEND core_io_sources
+  io/rig/Kalman1D.cpp
+  io/rig/PoseTrack.cpp
+  io/rig/RigLogText.cpp
+  io/rig/RigLogIO.cpp
+  io/rig/RotatingPlatformReader.cpp
+  io/rig/TrolleyReader.cpp
+)
+list(APPEND core_sim_sources
+  sim/RigSimulator.cpp
+)
+
+# --- io: las (h-las) ---
+list(APPEND core_io_sources
+  io/las/LasHeader.cpp
+  io/las/LasReader.cpp
+)
+
+# --- rfid (h-rfid): tag model, tag table CSV, EPC decoding, user-memory payload ---
+set(core_rfid_sources
+  rfid/Crc16.cpp
+  rfid/CsvCells.cpp
+  rfid/EpcDecoder.cpp
+  rfid/HexBytes.cpp
+  rfid/TagPayload.cpp
+  rfid/TagRecord.cpp
+  rfid/TagTableCsv.cpp
+)
+
+# --- io: pcd + ascii (h-pcd) ---
+list(APPEND core_io_sources
+  io/pcd/Lzf.cpp
+  io/pcd/PcdHeader.cpp
+  io/pcd/PcdReader.cpp
+  io/ascii/AsciiLayout.cpp
+  io/ascii/AsciiReader.cpp
+)
+
+# --- io: e57 (h-e57) ---
+list(APPEND core_io_sources
+  io/e57/E57Crc.cpp
+  io/e57/E57PagedFile.cpp
+  io/e57/E57Xml.cpp
+  io/e57/E57Schema.cpp
+  io/e57/E57RecordReader.cpp
+  io/e57/E57ScanBuilder.cpp
+  io/e57/E57Reader.cpp
+)
+
 add_library(scantag_core STATIC
-  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources})
+  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)

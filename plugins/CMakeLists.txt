@@ -6,6 +6,9 @@ scantag_add_importer_plugin(ID ply CLASS PlyImporterPlugin NAME "PLY" VERSION 1.
 scantag_add_importer_plugin(ID ptx CLASS PtxImporterPlugin NAME "Leica PTX" VERSION 1.0 EXTENSIONS ptx)
 scantag_add_importer_plugin(ID e57 CLASS E57ImporterPlugin NAME "ASTM E57" VERSION 1.0 EXTENSIONS e57)
 scantag_add_importer_plugin(ID las CLASS LasImporterPlugin NAME "ASPRS LAS" VERSION 1.0 EXTENSIONS las laz)
+scantag_add_importer_plugin(ID pcd CLASS PcdImporterPlugin NAME "PCL PCD" VERSION 1.0 EXTENSIONS pcd)
+scantag_add_importer_plugin(ID ascii-points CLASS AsciiPointsImporterPlugin NAME "ASCII points (PTS, XYZ, TXT, CSV)"
+                            VERSION 1.0 EXTENSIONS pts xyz txt csv asc)
 scantag_add_importer_plugin(ID rig-rotating-platform CLASS RotatingRigImporterPlugin
                             NAME "Rotating-platform 2D-LiDAR log" VERSION 1.0 EXTENSIONS csv log)
 scantag_add_importer_plugin(ID rig-trolley CLASS TrolleyRigImporterPlugin

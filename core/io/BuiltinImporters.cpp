@@ -2,9 +2,11 @@
 // are from the name and first bytes, and which parser reads it.
 #include "core/io/ImporterRegistry.h"
 
+#include "core/io/AsciiIO.h"
 #include "core/io/E57IO.h"
 #include "core/io/IoSupport.h"
 #include "core/io/LasIO.h"
+#include "core/io/PcdIO.h"
 #include "core/io/RigLogIO.h"
 
 namespace scantag::io {
@@ -59,6 +61,21 @@ std::unique_ptr<Importer> makeLas() {
     }, [](std::string_view b, const fs::path& f, const TaskContext& ctx) { return parseLasBytes(b, f, ctx); });
 }
 
+std::unique_ptr<Importer> makePcd() {
+    FormatInfo info{"pcd", "PCL PCD", "1.0", {"pcd"}};
+    return simple(info, [info](const fs::path& f, std::string_view head) {
+        return looksLikePcd(head) ? 0.9 : extensionConfidence(info, f);
+    }, [](std::string_view b, const fs::path& f, const TaskContext& ctx) { return parsePcdBytes(b, f, ctx); });
+}
+
+// Plain text columns have no magic: the name decides, and below every format that has one, so a
+// rig log or a PLY saved as .txt still goes to its own reader.
+std::unique_ptr<Importer> makeAscii() {
+    FormatInfo info{"ascii-points", "ASCII points (PTS, XYZ, TXT, CSV)", "1.0", {"pts", "xyz", "txt", "csv", "asc"}};
+    return simple(info, [info](const fs::path& f, std::string_view) { return 0.4 * extensionConfidence(info, f) / 0.5; },
+                  [](std::string_view b, const fs::path& f, const TaskContext& ctx) { return parseAsciiPointsBytes(b, f, ctx); });
+}
+
 // Rig logs carry no extension of their own (.csv is everyone's), so only their first line counts.
 std::unique_ptr<Importer> makeRotatingRig() {
     FormatInfo info{"rig-rotating-platform", "Rotating-platform 2D-LiDAR log", "1.0", {"csv", "log"}};
@@ -93,6 +110,8 @@ const Row kBuiltins[] = {
     {"ptx", &makePtx},
     {"e57", &makeE57},
     {"las", &makeLas},
+    {"pcd", &makePcd},
+    {"ascii-points", &makeAscii},
     {"rig-rotating-platform", &makeRotatingRig},
     {"rig-trolley", &makeTrolleyRig},
 };

@@ -17,3 +17,40 @@ scantag_add_test(NAME test_core_sim LABEL core
   SOURCES test_sim_scene.cpp test_sim_scans.cpp test_sim_outputs.cpp
   LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_core_sim scantag-sim) # SimTool tests run the binary
+
+scantag_add_test(NAME test_core_io_las LABEL core
+  SOURCES test_io_las.cpp test_io_las_synthetic.cpp test_io_las_robustness.cpp test_io_las_oracle.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_core_io_las PRIVATE
+  SCANTAG_LAS_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/las_oracle.cjs"
+  SCANTAG_LAS_ORACLE_DIR="${CMAKE_BINARY_DIR}/oracles/las")
+
+scantag_add_test(NAME test_core_io_e57 LABEL core
+  SOURCES test_io_e57.cpp test_io_e57_robustness.cpp test_io_e57_oracle.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+# the web-e57 oracle test skips unless <build>/oracles/e57 (or SCANTAG_E57_ORACLE_DIR at run time)
+# holds node_modules/web-e57: npm install --prefix <build>/oracles/e57 web-e57@1.2.0
+target_compile_definitions(test_core_io_e57 PRIVATE
+  SCANTAG_E57_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/e57_oracle.mjs"
+  SCANTAG_E57_ORACLE_DIR="${CMAKE_BINARY_DIR}/oracles/e57")
+
+# --- rfid (h-rfid): tag table, EPC decoding, payload codec; the node-epc oracle test skips
+# unless SCANTAG_NODE_EPC_DIR (or <build>/oracles/node-epc) holds node_modules/node-epc ---
+scantag_add_test(NAME test_core_rfid LABEL core
+  SOURCES test_rfid_tagtable.cpp test_rfid_epc.cpp test_rfid_payload.cpp test_rfid_epc_oracle.cpp ../app/RunProcess.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_core_rfid PRIVATE
+  SCANTAG_RFID_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/node_epc_oracle.js"
+  SCANTAG_RFID_ORACLE_DIR="${CMAKE_BINARY_DIR}/oracles/node-epc")
+
+scantag_add_test(NAME test_core_io_pcd_ascii LABEL core
+  SOURCES test_io_pcd.cpp test_io_pcd_synthetic.cpp test_io_ascii.cpp test_io_pcd_ascii_robustness.cpp test_io_pcd_ascii_oracle.cpp
+    test_io_pcd_ascii_speed.cpp
+  LIBS scantag::core)
+target_compile_definitions(test_core_io_pcd_ascii PRIVATE
+  SCANTAG_PCD_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/open3d_summary.py")
+
+scantag_add_test(NAME test_core_io_rigs LABEL core
+  SOURCES test_rig_math.cpp test_rig_readers.cpp test_rig_sim.cpp
+  LIBS scantag::core)
+add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary

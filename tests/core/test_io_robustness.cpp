@@ -156,13 +156,19 @@ TEST(IoRobustness, FileSystemFailuresHaveTheirOwnCodes) {
         EXPECT_NE(r.error().message.find(std::string(name) + ": file is empty"), std::string::npos) << r.error().message;
     }
     {
-        writeBytes(tmpPath("points.xyz"), "1 2 3\n");
-        auto r = io::readScanFile(tmpPath("points.xyz"));
+        // An extension no importer claims, and no magic bytes: refused, saying what it saw.
+        writeBytes(tmpPath("points.foo"), "1 2 3\n");
+        auto r = io::readScanFile(tmpPath("points.foo"));
         ASSERT_FALSE(r.ok());
         EXPECT_EQ(r.error().code, ErrorCode::UnsupportedFormat);
-        EXPECT_NE(r.error().message.find("scan import: points.xyz: unrecognised format (extension '.xyz', first bytes '1 2 3\\x0a'"),
+        EXPECT_NE(r.error().message.find("scan import: points.foo: unrecognised format (extension '.foo', first bytes '1 2 3\\x0a'"),
                   std::string::npos)
             << r.error().message;
+        // The same bytes named .xyz go to the ASCII reader.
+        writeBytes(tmpPath("points.xyz"), "1 2 3\n");
+        auto xyz = io::readScanFile(tmpPath("points.xyz"));
+        ASSERT_TRUE(xyz.ok()) << xyz.error().describe();
+        EXPECT_EQ(xyz->scans.at(0).cloud.size(), 1u);
         writeBytes(tmpPath("noext"), "");
         auto e = io::readScanFile(tmpPath("noext"));
         ASSERT_FALSE(e.ok());
