@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -84,5 +85,16 @@ inline Scan makeSyntheticScan(int rows, int cols, const Eigen::Vector3d& origin,
         }
     return s;
 }
+
+// A tiny deterministic generator (splitmix64), so failures reproduce exactly.
+struct SplitMix {
+    std::uint64_t s;
+    std::uint64_t next() {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+};
 
 } // namespace scantag::testio

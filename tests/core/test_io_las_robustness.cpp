@@ -11,15 +11,6 @@ using namespace scantag::testlas;
 
 namespace {
 
-struct SplitMix { // deterministic, so a failure reproduces exactly
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-};
 
 struct Sample {
     std::string name;

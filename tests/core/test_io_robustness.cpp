@@ -11,16 +11,6 @@ using namespace scantag::testio;
 
 namespace {
 
-// A tiny deterministic generator (splitmix64), so failures reproduce exactly.
-struct SplitMix {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-};
 
 // kind 0: binary PLY, 1: ASCII PLY, 2: PTX with one scan, 3: PTX with two scans.
 std::string validFile(const std::string& name, int kind) {

@@ -14,6 +14,8 @@ namespace scantag::io::rig {
 
 inline constexpr std::string_view kRigMagic = "scantag-rig";
 inline constexpr long kRigVersion = 1;
+// Angles beyond this are not angles a rig logs; rejecting them keeps theta1 = start + i * step finite.
+inline constexpr double kMaxAngleRad = 1000.0;
 
 // Splits "# scantag-rig <kind> <version>"; false when the line is not of that form.
 bool parseMagicLine(std::string_view line, std::string& kind, long& version);

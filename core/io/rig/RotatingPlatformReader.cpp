@@ -21,8 +21,6 @@ using namespace rig;
 namespace {
 
 constexpr std::string_view kReader = "rotating-platform log reader";
-// Angles beyond this are not angles a rig logs; rejecting them keeps theta1 = start + i * step finite.
-constexpr double kMaxAngleRad = 1000.0;
 constexpr double kMaxOffsetM = 1e7;
 constexpr std::size_t kMaxStationIdLength = 32;
 

@@ -17,7 +17,6 @@ using namespace rig;
 namespace {
 
 constexpr std::string_view kReader = "trolley log reader";
-constexpr double kMaxAngleRad = 1000.0;
 constexpr double kMaxPositionM = 1e7;
 
 struct ProfileRow {
