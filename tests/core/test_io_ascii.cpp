@@ -19,13 +19,6 @@ Cloud cloudOf(const Result<io::ReadOutcome>& r) { // a copy: callers pass tempor
     return r.value().scans.at(0).cloud;
 }
 
-void expectPoint(const Cloud& c, std::size_t i, double x, double y, double z, double tol = 1e-5) {
-    ASSERT_LT(i, c.size());
-    const Eigen::Vector3d p = c.pointD(i);
-    EXPECT_NEAR(p.x(), x, tol) << "point " << i;
-    EXPECT_NEAR(p.y(), y, tol) << "point " << i;
-    EXPECT_NEAR(p.z(), z, tol) << "point " << i;
-}
 
 std::string edge(const std::string& name) { return sharedData("clouds/pdal-edgecases/" + name).string(); }
 

@@ -21,13 +21,6 @@ Scan only(const Result<io::ReadOutcome>& r) { // a copy: callers pass temporarie
     return r.value().scans.at(0);
 }
 
-void expectPoint(const Cloud& c, std::size_t i, double x, double y, double z, double tol = 1e-5) {
-    ASSERT_LT(i, c.size());
-    const Eigen::Vector3d p = c.pointD(i);
-    EXPECT_NEAR(p.x(), x, tol) << "point " << i;
-    EXPECT_NEAR(p.y(), y, tol) << "point " << i;
-    EXPECT_NEAR(p.z(), z, tol) << "point " << i;
-}
 
 TEST(PcdReal, RoomScansBinaryCompressed) {
     auto r = readPcd(sharedData("clouds/pcl-room-scans/room_scan1.pcd"));

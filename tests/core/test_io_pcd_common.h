@@ -108,4 +108,13 @@ struct LogCapture {
     }
 };
 
+// The i-th point in the scan frame (origin applied) equals (x, y, z) within tol metres.
+inline void expectPoint(const Cloud& c, std::size_t i, double x, double y, double z, double tol = 1e-5) {
+    ASSERT_LT(i, c.size());
+    const Eigen::Vector3d p = c.pointD(i);
+    EXPECT_NEAR(p.x(), x, tol) << "point " << i;
+    EXPECT_NEAR(p.y(), y, tol) << "point " << i;
+    EXPECT_NEAR(p.z(), z, tol) << "point " << i;
+}
+
 } // namespace scantag::testio
