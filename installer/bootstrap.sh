@@ -11,6 +11,7 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev libzstd-dev liblz4-dev libnanoflann-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev
+  libceres-dev
 )
 
 missing=()
