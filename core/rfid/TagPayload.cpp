@@ -74,6 +74,8 @@ double quantisePositionM(double valueM) { return double(std::llround(valueM * 1e
 
 Result<std::vector<std::uint8_t>> encodeTagPayload(const TagRecord& t) {
     if (auto issue = validateTag(t)) return encodeError(issue->column + ": " + issue->problem);
+    // Unknown has no payload code: a payload exists to say which element the tag is on.
+    if (t.element == Element::Unknown) return encodeError("element: a payload needs a known element");
     std::uint16_t mask = 0;
     for (int i = 0; i < kFieldCount; ++i)
         if (t.has(Field(i))) mask = std::uint16_t(mask | (1u << i));

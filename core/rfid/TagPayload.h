@@ -20,7 +20,7 @@ inline constexpr std::uint8_t kPayloadVersion = 1;
 inline constexpr std::size_t kPayloadMaxBytes = 512;  // a generous user-memory bank
 inline constexpr std::size_t kPayloadMinBytes = 11;   // header, mask and CRC, no fields
 
-// Errors (InvalidArgument, naming the field): the record fails validateTag, or a value does not
+// Errors (InvalidArgument, naming the field): the record fails validateTag or its element is Unknown, or a value does not
 // fit its field after rounding (a dimension rounding to 0 or past 2^32-1 units, a position past
 // +-2^31-1 mm, more than 255 openings).
 Result<std::vector<std::uint8_t>> encodeTagPayload(const TagRecord& tag);

@@ -63,6 +63,7 @@ std::string num(double v) {
 } // namespace
 
 std::string_view toString(Element e) {
+    if (e == Element::Unknown) return {};
     const int i = int(e) - 1;
     return i >= 0 && i < kElementCount ? kElementNames[std::size_t(i)] : std::string_view("?");
 }
@@ -73,6 +74,7 @@ std::string_view toString(Kind k) {
 }
 
 std::optional<Element> parseElement(std::string_view name) {
+    if (name.empty()) return Element::Unknown;
     for (std::size_t i = 0; i < kElementNames.size(); ++i)
         if (kElementNames[i] == name) return Element(i + 1);
     return std::nullopt;
@@ -141,6 +143,8 @@ const std::optional<double>& TagRecord::dimension(Field f) const {
 bool TagRecord::has(Field f) const { return f == Field::Openings ? openings.has_value() : dimension(f).has_value(); }
 
 const ElementRule& elementRule(Element e) {
+    static const ElementRule kUnknownRule{Element::Unknown, {}, false, Mask{}, Mask{}};
+    if (e == Element::Unknown) return kUnknownRule;
     const int i = int(e) - 1;
     if (i < 0 || i >= kElementCount) throw std::logic_error("elementRule: element code out of range");
     return kRules[std::size_t(i)];
@@ -178,10 +182,10 @@ std::optional<TagIssue> validateTag(const TagRecord& t) {
             return TagIssue{"epc", "'" + t.epc + "' is " + std::to_string(t.epc.size()) +
                                        " hex digits; an EPC is a whole number of 16-bit words (a multiple of 4 digits)"};
     }
-    if (int(t.element) < 1 || int(t.element) > kElementCount)
+    if (int(t.element) > kElementCount)
         return TagIssue{"element", "element code " + std::to_string(int(t.element)) + " is not an element"};
     const ElementRule& rule = elementRule(t.element);
-    const std::string el(toString(t.element));
+    const std::string el = t.element == Element::Unknown ? std::string("an unknown element") : std::string(toString(t.element));
     if (t.kind == Kind::None) {
         if (rule.kindRequired) return TagIssue{"kind", el + " needs a kind"};
     } else {

@@ -20,10 +20,13 @@
 namespace scantag::rfid {
 
 // The codes are the payload's element byte and the simulator's item reference; never renumber.
+// Unknown (0, written as an empty `element` cell) is a tag that was read but whose user memory
+// was not: reader exports and inventory items carry an EPC and read metadata only. It takes no
+// kind and no dimensions, and has no payload code (encodeTagPayload refuses it).
 enum class Element : std::uint8_t {
-    Wall = 1, Floor, Ceiling, Opening, Molding, Column, Table, Wardrobe, Chair, Sofa
+    Unknown = 0, Wall = 1, Floor, Ceiling, Opening, Molding, Column, Table, Wardrobe, Chair, Sofa
 };
-inline constexpr int kElementCount = 10;
+inline constexpr int kElementCount = 10; // the known elements, codes 1..kElementCount
 
 // One enum for all kinds; each element accepts a subset (elementRule). The codes are the
 // payload's kind byte; never renumber. Molding's "wall" kind is Kind::WallMolding, named "wall".
@@ -32,9 +35,9 @@ enum class Kind : std::uint8_t {
 };
 inline constexpr int kKindCount = 10; // including None
 
-std::string_view toString(Element e);
+std::string_view toString(Element e); // "" for Unknown
 std::string_view toString(Kind k); // "" for None; "wall" for WallMolding
-std::optional<Element> parseElement(std::string_view name);
+std::optional<Element> parseElement(std::string_view name); // "" gives Element::Unknown
 std::optional<Kind> parseKind(std::string_view name); // "" gives Kind::None
 
 struct Rgb {

@@ -166,6 +166,13 @@ TEST(RfidPayload, EncoderRejectsValuesOutsideTheFields) {
     t = wall();
     t.label = std::string(kMaxLabelBytes + 1, 'x');
     EXPECT_FALSE(encodeTagPayload(t).ok());
+    // An unknown element (a tag read without its user memory) has no payload code.
+    TagRecord unknown;
+    unknown.element = Element::Unknown;
+    unknown.label = "item";
+    r = encodeTagPayload(unknown);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("a payload needs a known element"), std::string::npos) << r.error().message;
 }
 
 TEST(RfidPayload, DecoderRejectsDamageWithAReason) {

@@ -227,3 +227,25 @@ TEST(RfidTagTable, Utf8Validator) {
     EXPECT_FALSE(isValidUtf8("\xF4\x90\x80\x80"));    // > U+10FFFF
     EXPECT_FALSE(isValidUtf8("\x80"));
 }
+
+TEST(RfidTagTable, AnEmptyElementIsAnUnknownElementWithReadMetadataOnly) {
+    // A tag read without its user memory (an inventory item): EPC, position, label, read data.
+    const std::string row = "3039606000000000000000aa,,,,,,,,,,,,,3.45,-0.98,1.5,jacket 42,-61,3,5";
+    auto r = parseTagTable(kHeader + "\n" + row + "\n", "u.csv");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    ASSERT_EQ(r->size(), 1u);
+    const TagRecord& t = (*r)[0];
+    EXPECT_EQ(t.element, Element::Unknown);
+    EXPECT_EQ(t.label, "jacket 42");
+    EXPECT_EQ(t.readCount, 5);
+    auto text = formatTagTable(*r);
+    ASSERT_TRUE(text.ok());
+    EXPECT_EQ(*text, kHeader + "\n" + row + "\n");
+    // It takes neither kind nor dimensions.
+    EXPECT_NE(rowError("aa00,,door,,,,,,,,,,,,,,,,,").find("column 3 (kind): 'door' is not a kind of an unknown element"),
+              std::string::npos);
+    EXPECT_NE(rowError("aa00,,,4.2,,,,,,,,,,,,,,,,").find("column 4 (length_m): length_m does not apply to an unknown element"),
+              std::string::npos);
+    EXPECT_EQ(parseElement(""), Element::Unknown);
+    EXPECT_EQ(toString(Element::Unknown), "");
+}
