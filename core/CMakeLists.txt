@@ -86,6 +86,14 @@ set(core_rfid_sources
   rfid/TagRecord.cpp
   rfid/TagTableCsv.cpp
 )
+# --- rfid: reader-export import (tag-read importers, merge, robot inventory positions) ---
+list(APPEND core_rfid_sources
+  rfid/InventoryPositions.cpp
+  rfid/LlrpReader.cpp
+  rfid/ReaderCsv.cpp
+  rfid/TagImport.cpp
+  rfid/TagReadImporter.cpp
+)
 
 # --- io: pcd + ascii (h-pcd) ---
 list(APPEND core_io_sources

@@ -6,7 +6,7 @@
 
 namespace scantag::rfid::detail {
 
-std::optional<std::string> splitCsvRow(std::string_view line, std::vector<std::string>& cells, int& badCell) {
+std::optional<std::string> splitCsvRow(std::string_view line, std::vector<std::string>& cells, int& badCell, char sep) {
     cells.clear();
     badCell = 0;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -33,19 +33,19 @@ std::optional<std::string> splitCsvRow(std::string_view line, std::vector<std::s
                 badCell = int(cells.size()) + 1;
                 return std::string("unterminated quoted cell");
             }
-            if (i < line.size() && line[i] != ',') {
+            if (i < line.size() && line[i] != sep) {
                 badCell = int(cells.size()) + 1;
                 return std::string("text after the closing quote");
             }
         } else {
-            const std::size_t comma = line.find(',', i);
+            const std::size_t comma = line.find(sep, i);
             const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
             cell.assign(line.substr(i, end - i));
             i = end;
         }
         cells.push_back(std::move(cell));
         if (i >= line.size()) break;
-        ++i; // the comma
+        ++i; // the separator
         if (i == line.size()) { cells.emplace_back(); break; }
     }
     return std::nullopt;

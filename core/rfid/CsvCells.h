@@ -10,10 +10,11 @@
 
 namespace scantag::rfid::detail {
 
-// Splits `line` (no '\n'; a trailing '\r' is dropped) at commas. A cell that starts with '"' is
+// Splits `line` (no '\n'; a trailing '\r' is dropped) at `sep` (',' unless told). A cell that starts with '"' is
 // quoted: "" stands for one quote and the closing quote must end the cell. Returns the problem on
 // malformed quoting (the cell number, 1-based, is in `badCell`).
-std::optional<std::string> splitCsvRow(std::string_view line, std::vector<std::string>& cells, int& badCell);
+std::optional<std::string> splitCsvRow(std::string_view line, std::vector<std::string>& cells, int& badCell,
+                                       char sep = ',');
 
 // The cell as written: quoted when it holds a comma or quote, or begins or ends with a blank.
 std::string quoteCsvCell(std::string_view cell);

@@ -94,7 +94,7 @@ std::string stripZeros(std::string s) {
 
 } // namespace
 
-TEST(RfidEpcOracle, NodeEpcAgreesOnTdsVectorsAndRandomValidEpcs) {
+TEST(RfidEpcOracle, NodeEpcAgreesOnTdsVectorsAndAThousandRandomValidEpcs) {
     const std::string node = findOnPath("node");
     const std::string modules = oracleModules();
     if (node.empty() || modules.empty()) GTEST_SKIP() << "node or node-epc not found (set SCANTAG_NODE_EPC_DIR)";
@@ -104,7 +104,8 @@ TEST(RfidEpcOracle, NodeEpcAgreesOnTdsVectorsAndRandomValidEpcs) {
                                      "3276451FD46072000000162E", "3376451FD40C0E400000162E", "3476451FD40000000000162E",
                                      "30204ED9496334000000006E", "3005FB63AC1F3841EC880467", "300833B2DDD906C000000000",
                                      "303435FC8803D056D15B963F", "3034257BF400004000000001"};
-    for (auto& e : randomValidEpcs(250)) epcs.push_back(e);
+    const std::size_t vectors = epcs.size();
+    for (auto& e : randomValidEpcs(1000)) epcs.push_back(e); // the issue asks for >= 1,000 random EPCs
 
     auto run = scantag::testing::runProcess(node, [&] {
         std::vector<std::string> args{SCANTAG_RFID_ORACLE_SCRIPT};
@@ -157,4 +158,5 @@ TEST(RfidEpcOracle, NodeEpcAgreesOnTdsVectorsAndRandomValidEpcs) {
         ++n;
     }
     EXPECT_EQ(n, epcs.size());
+    EXPECT_GE(n - vectors, 1000u);
 }
