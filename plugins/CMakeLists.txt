@@ -14,6 +14,14 @@ scantag_add_importer_plugin(ID rig-rotating-platform CLASS RotatingRigImporterPl
 scantag_add_importer_plugin(ID rig-trolley CLASS TrolleyRigImporterPlugin
                             NAME "Trolley 2D-LiDAR log" VERSION 1.0 EXTENSIONS csv log)
 
+# Built-in RFID reader-export importers (rfid::TagReadImporter), one plugin each.
+scantag_add_importer_plugin(KIND tag-read-importer ID rfid-reader-csv CLASS ReaderCsvTagReadPlugin
+                            NAME "RFID reader export (CSV)" VERSION 1.0 EXTENSIONS csv tsv txt log)
+scantag_add_importer_plugin(KIND tag-read-importer ID rfid-user-memory-log CLASS UserMemoryLogTagReadPlugin
+                            NAME "RFID user-memory log" VERSION 1.0 EXTENSIONS csv tsv txt log)
+scantag_add_importer_plugin(KIND tag-read-importer ID rfid-llrp CLASS LlrpTagReadPlugin
+                            NAME "LLRP capture" VERSION 1.0 EXTENSIONS bin llrp)
+
 # scantag_plugins: links every static plugin and imports them (Q_IMPORT_PLUGIN), so an
 # executable linking it finds them through QPluginLoader::staticPlugins().
 get_property(classes GLOBAL PROPERTY SCANTAG_STATIC_PLUGINS)

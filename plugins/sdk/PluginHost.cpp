@@ -1,6 +1,7 @@
 #include "plugins/sdk/PluginHost.h"
 
 #include "plugins/sdk/ImporterPlugin.h"
+#include "plugins/sdk/TagReadImporterPlugin.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -18,8 +19,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // The metadata contract, checked on the JSON alone so a bad plugin's code never runs.
-bool readMetadata(const QJsonObject& full, PluginRecord& out, std::string& why) {
-    if (full.value("IID").toString() != QStringLiteral(ScanTagImporterPlugin_iid)) {
+// Both plugin kinds share the folders; each loader leaves the other's plugins alone.
+bool isScanTagIid(const QString& iid) {
+    return iid == QStringLiteral(ScanTagImporterPlugin_iid) || iid == QStringLiteral(ScanTagTagReadImporterPlugin_iid);
+}
+
+bool readMetadata(const QJsonObject& full, const char* iid, PluginRecord& out, std::string& why) {
+    if (full.value("IID").toString() != QLatin1String(iid)) {
         why = "not a ScanTag importer plugin (IID '" + full.value("IID").toString().toStdString() + "')";
         return false;
     }
@@ -49,8 +55,9 @@ bool readMetadata(const QJsonObject& full, PluginRecord& out, std::string& why) 
     return true;
 }
 
-void adopt(QObject* instance, const PluginRecord& rec, io::ImporterRegistry& registry, PluginScan& scan) {
-    auto* plugin = qobject_cast<ImporterPlugin*>(instance);
+template <class Plugin, class Registry>
+void adopt(QObject* instance, const PluginRecord& rec, Registry& registry, PluginScan& scan) {
+    auto* plugin = qobject_cast<Plugin*>(instance);
     if (!plugin) {
         scan.refused.push_back(rec.origin + ": does not implement the importer interface");
         return;
@@ -97,18 +104,21 @@ std::vector<fs::path> defaultPluginFolders() {
     return out;
 }
 
-PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector<fs::path>& folders) {
+namespace {
+
+template <class Plugin, class Registry>
+PluginScan loadPlugins(const char* iid, Registry& registry, const std::vector<fs::path>& folders) {
     PluginScan scan;
     for (const QStaticPlugin& sp : QPluginLoader::staticPlugins()) {
         PluginRecord rec;
         rec.origin = "static plugin " + sp.metaData().value("className").toString().toStdString();
         std::string why;
-        if (sp.metaData().value("IID").toString() != QStringLiteral(ScanTagImporterPlugin_iid)) continue; // someone else's
-        if (!readMetadata(sp.metaData(), rec, why)) {
+        if (sp.metaData().value("IID").toString() != QLatin1String(iid)) continue; // someone else's
+        if (!readMetadata(sp.metaData(), iid, rec, why)) {
             scan.refused.push_back(rec.origin + ": " + why);
             continue;
         }
-        adopt(sp.instance(), rec, registry, scan);
+        adopt<Plugin>(sp.instance(), rec, registry, scan);
     }
     for (const fs::path& folder : folders) {
         QDir dir(QString::fromStdString(folder.string()));
@@ -126,7 +136,9 @@ PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector
                 scan.refused.push_back(rec.origin + ": no plugin metadata (" + loader.errorString().toStdString() + ")");
                 continue;
             }
-            if (!readMetadata(md, rec, why)) {
+            const QString mdIid = md.value("IID").toString();
+            if (mdIid != QLatin1String(iid) && isScanTagIid(mdIid)) continue; // the other kind's loader takes it
+            if (!readMetadata(md, iid, rec, why)) {
                 scan.refused.push_back(rec.origin + ": " + why);
                 continue;
             }
@@ -135,10 +147,20 @@ PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector
                 scan.refused.push_back(rec.origin + ": cannot load: " + loader.errorString().toStdString());
                 continue;
             }
-            adopt(instance, rec, registry, scan);
+            adopt<Plugin>(instance, rec, registry, scan);
         }
     }
     return scan;
+}
+
+} // namespace
+
+PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector<fs::path>& folders) {
+    return loadPlugins<ImporterPlugin>(ScanTagImporterPlugin_iid, registry, folders);
+}
+
+PluginScan loadTagReadImporterPlugins(rfid::TagReadImporterRegistry& registry, const std::vector<fs::path>& folders) {
+    return loadPlugins<TagReadImporterPlugin>(ScanTagTagReadImporterPlugin_iid, registry, folders);
 }
 
 const io::ImporterRegistry& applicationImporters(PluginScan* scanOut) {
@@ -146,6 +168,15 @@ const io::ImporterRegistry& applicationImporters(PluginScan* scanOut) {
     static PluginScan scan;
     static std::once_flag once;
     std::call_once(once, [] { scan = loadImporterPlugins(registry, defaultPluginFolders()); });
+    if (scanOut) *scanOut = scan;
+    return registry;
+}
+
+const rfid::TagReadImporterRegistry& applicationTagReadImporters(PluginScan* scanOut) {
+    static rfid::TagReadImporterRegistry registry;
+    static PluginScan scan;
+    static std::once_flag once;
+    std::call_once(once, [] { scan = loadTagReadImporterPlugins(registry, defaultPluginFolders()); });
     if (scanOut) *scanOut = scan;
     return registry;
 }

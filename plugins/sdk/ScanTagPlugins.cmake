@@ -1,22 +1,34 @@
 # scantag_add_importer_plugin(ID id CLASS ClassName NAME "Name" VERSION v EXTENSIONS ext...
-#                             [SOURCES file.cpp ...])
+#                             [KIND importer|tag-read-importer] [SOURCES file.cpp ...])
 # Declares an importer plugin once: generates its metadata JSON and, without SOURCES, the plugin
-# class wrapping scantag_core's built-in importer of that id. Builds a static Qt plugin and records
+# class wrapping scantag_core's built-in importer of that id (KIND importer, the default: a scan
+# importer, io::makeBuiltinImporter; KIND tag-read-importer: an RFID reader-export importer,
+# rfid::makeBuiltinTagReadImporter). Builds a static Qt plugin and records
 # it for the generated Q_IMPORT_PLUGIN list (scantag_plugins).
 function(scantag_add_importer_plugin)
-  cmake_parse_arguments(P "" "ID;CLASS;NAME;VERSION" "EXTENSIONS;SOURCES" ${ARGN})
+  cmake_parse_arguments(P "" "ID;CLASS;NAME;VERSION;KIND" "EXTENSIONS;SOURCES" ${ARGN})
+  if(NOT P_KIND)
+    set(P_KIND importer)
+  endif()
+  if(P_KIND STREQUAL "importer")
+    set(template BuiltinImporterPlugin.cpp.in)
+  elseif(P_KIND STREQUAL "tag-read-importer")
+    set(template BuiltinTagReadImporterPlugin.cpp.in)
+  else()
+    message(FATAL_ERROR "scantag_add_importer_plugin: unknown KIND '${P_KIND}'")
+  endif()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${P_ID})
   list(TRANSFORM P_EXTENSIONS PREPEND "\"" OUTPUT_VARIABLE quoted)
   list(TRANSFORM quoted APPEND "\"")
   list(JOIN quoted ", " ext_json)
   file(WRITE ${dir}/${P_CLASS}.json.tmp
-    "{\"id\": \"${P_ID}\", \"name\": \"${P_NAME}\", \"version\": \"${P_VERSION}\", \"extensions\": [${ext_json}], \"kind\": \"importer\"}\n")
+    "{\"id\": \"${P_ID}\", \"name\": \"${P_NAME}\", \"version\": \"${P_VERSION}\", \"extensions\": [${ext_json}], \"kind\": \"${P_KIND}\"}\n")
   file(COPY_FILE ${dir}/${P_CLASS}.json.tmp ${dir}/${P_CLASS}.json ONLY_IF_DIFFERENT)
   set(sources ${P_SOURCES})
   if(NOT sources)
     set(PLUGIN_ID ${P_ID})
     set(PLUGIN_CLASS ${P_CLASS})
-    configure_file(${SCANTAG_PLUGIN_SDK_DIR}/BuiltinImporterPlugin.cpp.in ${dir}/${P_CLASS}.cpp @ONLY)
+    configure_file(${SCANTAG_PLUGIN_SDK_DIR}/${template} ${dir}/${P_CLASS}.cpp @ONLY)
     set(sources ${dir}/${P_CLASS}.cpp)
   endif()
   set(target scantag_plugin_${P_ID})

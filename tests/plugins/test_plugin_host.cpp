@@ -80,3 +80,28 @@ TEST(PluginHost, RigLogsAreChosenByTheirFirstLineNotTheirCsvExtension) {
     }
     EXPECT_TRUE(chosen == nullptr || chosen->info().id.rfind("rig-", 0) != 0);
 }
+
+TEST(PluginHost, TagReadImportersAreStaticPluginsOfTheirOwnKind) {
+    rfid::TagReadImporterRegistry reg;
+    // The shared folder holds scan-importer test plugins: the tag-read loader must leave them alone.
+    auto scan = plugins::loadTagReadImporterPlugins(reg, {fs::path(SCANTAG_TEST_PLUGIN_DIR)});
+    for (const auto& r : scan.refused) EXPECT_EQ(r.find("libtoy_good"), std::string::npos) << r;
+    std::vector<std::string> ids;
+    for (const auto& rec : scan.loaded) ids.push_back(rec.id);
+    std::sort(ids.begin(), ids.end());
+    EXPECT_EQ(ids, (std::vector<std::string>{"rfid-llrp", "rfid-reader-csv", "rfid-user-memory-log"}));
+    EXPECT_EQ(reg.importers().size(), 3u);
+    // None of them leaks into the scan registry, and none of the scan importers into this one.
+    io::ImporterRegistry scans;
+    (void)plugins::loadImporterPlugins(scans, {});
+    EXPECT_EQ(scans.find("rfid-llrp"), nullptr);
+    EXPECT_EQ(reg.find("ply"), nullptr);
+
+    const rfid::TagReadImporter* used = nullptr;
+    auto log = plugins::applicationTagReadImporters().readFile(
+        fs::path(SCANTAG_SHARED_DATA) / "rfid/llrp-captures/ro_access_report_stream_45msgs.bin", {}, &used);
+    ASSERT_TRUE(log.ok()) << log.error().describe();
+    ASSERT_NE(used, nullptr);
+    EXPECT_EQ(used->info().id, "rfid-llrp");
+    EXPECT_EQ(log->reads.size(), 45u);
+}
