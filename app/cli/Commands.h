@@ -27,7 +27,7 @@ int runPipeline(const RunOptions& options);
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);
 
-// `tags encode|decode|epc` (TagsCommand.cpp; flags and output in docs/formats/tag-payload.md):
+// `tags encode|decode|epc|import` (TagsCommand.cpp; docs/formats/tag-payload.md, reader-csv.md):
 // registers the subcommands on app; after parsing, runTags runs the one chosen.
 class TagsCommand;
 std::shared_ptr<TagsCommand> addTagsCommand(CLI::App& app);

@@ -1,10 +1,13 @@
-// `scantag-cli tags encode|decode|epc`: the RFID core on the command line. Flags in, hex or JSON
+// `scantag-cli tags encode|decode|epc|import`: the RFID core on the command line. Flags in, hex or JSON
 // out; every check lives in core/rfid so the CLI accepts exactly what the GUI and files accept.
 #include "Commands.h"
 
 #include "core/rfid/EpcDecoder.h"
 #include "core/rfid/HexBytes.h"
+#include "core/rfid/TagImport.h"
 #include "core/rfid/TagPayload.h"
+#include "core/rfid/TagTableCsv.h"
+#include "plugins/sdk/PluginHost.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -19,6 +22,7 @@ public:
     CLI::App* encode = nullptr;
     CLI::App* decode = nullptr;
     CLI::App* epc = nullptr;
+    CLI::App* import = nullptr;
 
     std::string element, kind, colour, label, hex;
     double dims[rfid::kFieldCount - 1] = {};
@@ -28,6 +32,10 @@ public:
     CLI::Option* colourOpt = nullptr;
     CLI::Option* labelOpt = nullptr;
     std::vector<double> position;
+
+    std::vector<std::string> importFiles;
+    std::string out, poses, antennas;
+    double timeOffsetS = 0;
 };
 
 namespace {
@@ -137,11 +145,60 @@ int runEpc(const TagsCommand& c) {
     return 0;
 }
 
+// Problems printed to stderr before the rest is only counted, so a broken export of a million
+// rows does not flood the terminal.
+constexpr std::size_t kMaxWarnings = 100;
+
+int runImport(const TagsCommand& c) {
+    const std::string who = "scantag-cli tags import: ";
+    rfid::ImportOptions options;
+    if (!c.poses.empty()) {
+        auto poses = rfid::readPoseLog(c.poses);
+        if (!poses) {
+            printError(who + poses.error().message);
+            return 1;
+        }
+        auto antennas = rfid::readAntennaConfig(c.antennas);
+        if (!antennas) {
+            printError(who + antennas.error().message);
+            return 1;
+        }
+        options.track = rfid::RobotTrack{std::move(*poses), std::move(*antennas), c.timeOffsetS};
+    }
+    std::vector<std::filesystem::path> paths(c.importFiles.begin(), c.importFiles.end());
+    auto imported = rfid::importReads(paths, plugins::applicationTagReadImporters(), {}, options);
+    if (!imported) {
+        printError(who + imported.error().message);
+        return 1;
+    }
+    if (auto st = rfid::writeTagTable(c.out, imported->tags); !st) {
+        printError(who + st.error().message);
+        return 1;
+    }
+    for (const auto& f : imported->files) {
+        std::string line = f.file.string() + ": " + f.importerId + ": " + std::to_string(f.reads) + " reads, " +
+                           std::to_string(f.skipped) + " skipped";
+        for (const auto& n : f.notes) line += "; " + n;
+        std::cerr << line << '\n';
+    }
+    std::size_t shown = 0;
+    auto warn = [&](const std::string& text) {
+        if (shown++ < kMaxWarnings) std::cerr << "warning: " << text << '\n';
+    };
+    for (const auto& p : imported->problems) warn(p.describe());
+    for (const auto& p : imported->positionProblems) warn(p);
+    if (shown > kMaxWarnings) std::cerr << "warning: " << shown - kMaxWarnings << " more not shown\n";
+    std::size_t placed = 0;
+    for (const auto& t : imported->tags) placed += t.position ? 1 : 0;
+    std::cerr << c.out << ": " << imported->tags.size() << " tags (" << placed << " with a position)\n";
+    return 0;
+}
+
 } // namespace
 
 std::shared_ptr<TagsCommand> addTagsCommand(CLI::App& app) {
     auto c = std::make_shared<TagsCommand>();
-    c->tags = app.add_subcommand("tags", "RFID tags: encode/decode the user-memory payload, decode EPCs");
+    c->tags = app.add_subcommand("tags", "RFID tags: encode/decode the user-memory payload, decode EPCs, import reader exports");
     c->tags->require_subcommand(1);
 
     c->encode = c->tags->add_subcommand("encode", "Print the user-memory payload (hex) for a tag given as flags");
@@ -163,6 +220,17 @@ std::shared_ptr<TagsCommand> addTagsCommand(CLI::App& app) {
 
     c->epc = c->tags->add_subcommand("epc", "Decode a 96-bit EPC (SGTIN, SSCC, SGLN, GRAI, GIAI; others raw) as JSON");
     c->epc->add_option("hex", c->hex, "EPC in hex (24 digits for EPC-96)")->required();
+
+    c->import = c->tags->add_subcommand("import", "Merge reader exports (reader CSV, user-memory log, LLRP capture) "
+                                                  "into the canonical tag table");
+    c->import->add_option("files", c->importFiles, "Reader exports; the format is detected per file")->required();
+    c->import->add_option("--out", c->out, "Tag table to write (canonical CSV)")->required();
+    auto* poses = c->import->add_option("--poses", c->poses, "Robot pose log CSV (time_s,x_m,y_m,heading_deg)");
+    auto* antennas = c->import->add_option("--antennas", c->antennas, "Antenna mounts CSV (antenna,side,offset_m,height_m,...)");
+    auto* offset = c->import->add_option("--time-offset", c->timeOffsetS, "Seconds to add to read times to get pose times");
+    poses->needs(antennas);
+    antennas->needs(poses);
+    offset->needs(poses);
     return c;
 }
 
@@ -172,6 +240,7 @@ int runTags(const TagsCommand& c) {
     if (c.encode->parsed()) return runEncode(c);
     if (c.decode->parsed()) return runDecode(c);
     if (c.epc->parsed()) return runEpc(c);
+    if (c.import->parsed()) return runImport(c);
     return 2;
 }
 

@@ -15,3 +15,4 @@ endif()
 # --- scantag-cli tags (h-rfid) ---
 scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tags scantag-cli)
+target_compile_definitions(test_cli_tags PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

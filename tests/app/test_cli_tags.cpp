@@ -1,9 +1,14 @@
 // `scantag-cli tags encode|decode|epc`: output formats, the encode -> decode round trip, and the
 // CLI contract (0 ok; 1 with one stderr line naming the problem; 2 usage; never a signal).
 #include "RunProcess.h"
+#include "../core/RfidRobotSim.h"
+#include "core/rfid/TagTableCsv.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
 
 using scantag::testing::ProcessResult;
 using scantag::testing::runProcess;
@@ -121,4 +126,108 @@ TEST(CliTags, UsageErrorsExitTwo) {
     EXPECT_EQ(tags({"encode", "--element", "wall", "--length-m", "four"}).exitCode, 2);
     EXPECT_EQ(tags({"encode", "--element", "wall", "--position", "1", "2"}).exitCode, 2);
     EXPECT_EQ(tags({"frobnicate"}).exitCode, 2);
+}
+
+// --- tags import ---
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kLlrpDir = fs::path(SCANTAG_SHARED_DATA) / "rfid" / "llrp-captures";
+const fs::path kSampleDir = fs::path(SCANTAG_SOURCE_DIR) / "docs" / "formats" / "samples";
+
+fs::path tempFile(const std::string& name, const std::string& text) {
+    const fs::path p = fs::path(SCANTAG_TEST_TMP) / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+} // namespace
+
+TEST(CliTagsImport, MergesReaderExportsIntoTheCanonicalTable) {
+    const fs::path out = fs::path(SCANTAG_TEST_TMP) / "cli_import_tags.csv";
+    fs::remove(out);
+    auto r = tags({"import", (kLlrpDir / "ro_access_report_stream_45msgs.bin").string(),
+                   (kSampleDir / "user_memory_log_sample.csv").string(), (kSampleDir / "reader_export_sample.csv").string(),
+                   (kLlrpDir / "get_reader_config_response_impinj.bin").string(), "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("ro_access_report_stream_45msgs.bin: rfid-llrp: 45 reads, 0 skipped; RO_ACCESS_REPORT x45"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("user_memory_log_sample.csv: rfid-user-memory-log: 2 reads, 0 skipped"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("reader_export_sample.csv: rfid-reader-csv: 3 reads, 0 skipped"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("get_reader_config_response_impinj.bin: rfid-llrp: 0 reads, 0 skipped; GET_READER_CONFIG_RESPONSE x1"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cli_import_tags.csv: 4 tags (0 with a position)"), std::string::npos) << r.err;
+    auto table = scantag::rfid::readTagTable(out);
+    ASSERT_TRUE(table.ok()) << table.error().describe();
+    ASSERT_EQ(table->size(), 4u);
+    const auto& first = (*table)[0];
+    EXPECT_EQ(first.epc, "3005fb63ac1f3841ec880467");
+    EXPECT_EQ(first.element, scantag::rfid::Element::Unknown);
+    EXPECT_EQ(first.rssiDbm, -47.0);  // the sample export's read beats the capture's -49
+    EXPECT_EQ(first.antenna, 2);
+    EXPECT_EQ(first.readCount, 22 + 3 + 2); // 22 reads in the capture, 3 + 2 in the export
+    const auto& wall = (*table)[3];
+    EXPECT_EQ(wall.element, scantag::rfid::Element::Wall);
+    EXPECT_EQ(wall.readCount, 2);
+    EXPECT_EQ(wall.rssiDbm, -49.5);
+}
+
+TEST(CliTagsImport, SkippedRowsAreWarningsWithLineNumbers) {
+    const fs::path in = tempFile("cli_import_bad.csv", "EPC,RSSI,Antenna\n3005fb63ac1f3841ec880467,-50,1\n"
+                                                       "3005fb63ac1f3841ec8804,-50,1\nxyz,-50,1\n"
+                                                       "300833b2ddd906c000000000,-58,0\n");
+    const fs::path out = fs::path(SCANTAG_TEST_TMP) / "cli_import_bad_out.csv";
+    auto r = tags({"import", in.string(), "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("cli_import_bad.csv: rfid-reader-csv: 1 reads, 3 skipped"), std::string::npos) << r.err;
+    for (const char* line : {"line 3: ", "line 4: ", "line 5: antenna 0"})
+        EXPECT_NE(r.err.find("warning: " + in.string() + ": " + line), std::string::npos) << line << "\n" << r.err;
+    auto table = scantag::rfid::readTagTable(out);
+    ASSERT_TRUE(table.ok());
+    EXPECT_EQ(table->size(), 1u);
+}
+
+TEST(CliTagsImport, RobotPosesGiveInventoryPositions) {
+    const auto run = scantag::testing::simulateRobotRun(3);
+    const fs::path reads = tempFile("cli_robot_reads.csv", scantag::testing::readsCsv(run));
+    const fs::path poses = tempFile("cli_robot_poses.csv", scantag::testing::posesCsv(run));
+    const fs::path antennas = tempFile("cli_robot_antennas.csv", scantag::testing::antennasCsv(run));
+    const fs::path out = fs::path(SCANTAG_TEST_TMP) / "cli_robot_tags.csv";
+    auto r = tags({"import", reads.string(), "--out", out.string(), "--poses", poses.string(), "--antennas",
+                   antennas.string(), "--time-offset", "2.5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find(std::to_string(run.tags.size()) + " tags (" + std::to_string(run.tags.size()) + " with a position)"),
+              std::string::npos) << r.err;
+    auto table = scantag::rfid::readTagTable(out);
+    ASSERT_TRUE(table.ok()) << table.error().describe();
+    ASSERT_EQ(table->size(), run.tags.size());
+    for (const auto& t : *table) {
+        ASSERT_TRUE(t.position) << t.epc;
+        const auto truth = std::find_if(run.tags.begin(), run.tags.end(), [&](const auto& s) { return s.epc == t.epc; });
+        ASSERT_NE(truth, run.tags.end());
+        EXPECT_LT((*t.position - truth->position).head<2>().norm(), 0.25) << t.epc;
+        EXPECT_LT(std::abs(t.position->z() - truth->position.z()), 0.30) << t.epc;
+    }
+}
+
+TEST(CliTagsImport, FailuresAndUsageErrors) {
+    const fs::path out = fs::path(SCANTAG_TEST_TMP) / "cli_import_fail.csv";
+    expectFailure(tags({"import", (fs::path(SCANTAG_TEST_TMP) / "missing_reads.csv").string(), "--out", out.string()}),
+                  "missing_reads.csv");
+    const fs::path points = tempFile("cli_import_points.csv", "x,y,z\n1,2,3\n");
+    expectFailure(tags({"import", points.string(), "--out", out.string()}), "cli_import_points.csv");
+    const fs::path badPoses = tempFile("cli_bad_poses.csv", "time_s,x_m,y_m,heading_deg\n1,0,0,0\n0.5,0,0,0\n");
+    expectFailure(tags({"import", (kSampleDir / "reader_export_sample.csv").string(), "--out", out.string(), "--poses",
+                        badPoses.string(), "--antennas", (kSampleDir / "robot_antennas_sample.csv").string()}),
+                  "cli_bad_poses.csv: line 3, column 1 (time_s)");
+    EXPECT_FALSE(fs::exists(out));
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"import", "a.csv"}, {"import", "--out", out.string()},
+          {"import", "a.csv", "--out", out.string(), "--time-offset", "1"},
+          {"import", "a.csv", "--out", out.string(), "--poses", "p.csv"}}) {
+        auto r = tags(args);
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+    }
 }
