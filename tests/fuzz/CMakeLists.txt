@@ -12,6 +12,17 @@ set(fuzz_las_SEEDS las/laspy/simple1_1.las las/laspy/simple1_4.las las/laspy/1_4
 set(fuzz_pcd_SEEDS clouds/pdal-edgecases/utm17_space.pcd clouds/pdal-edgecases/autzen-utm.pcd clouds/pcl-room-scans/room_scan1.pcd)
 set(fuzz_ascii_SEEDS clouds/pdal-edgecases/test.pts clouds/pdal-edgecases/crlf_test.txt clouds/pdal-edgecases/quoted.txt)
 set(fuzz_riglog_SEEDS)
+# RFID (h-rfid): the payload decoder, the canonical tag table, reader CSVs and LLRP captures. The
+# tag-table and reader-CSV seeds come from the shared data and from docs/formats/samples.
+set(fuzz_tag_payload_SEEDS)
+set(fuzz_tag_table_SEEDS)
+set(fuzz_reader_csv_SEEDS rfid/llrp-captures/ro_access_report_stream_45msgs.decoded.csv
+    rfid/epc-tds-vectors/real_observed_epcs_decoded.csv)
+set(fuzz_llrp_SEEDS rfid/llrp-captures/ro_access_report_stream_45msgs.bin
+    rfid/llrp-captures/get_reader_config_response_impinj.bin rfid/llrp-captures/reader_event_notification_captured.bin)
+set(fuzz_tag_payload_SAMPLES tag_payload_wall.bin)
+set(fuzz_tag_table_SAMPLES tags_sample.csv)
+set(fuzz_reader_csv_SAMPLES reader_export_sample.csv user_memory_log_sample.csv)
 
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${fuzz_sources})
@@ -26,6 +37,9 @@ foreach(src ${fuzz_sources})
     if(EXISTS ${shared_data}/${seed})
       file(COPY ${shared_data}/${seed} DESTINATION ${corpus})
     endif()
+  endforeach()
+  foreach(sample ${${name}_SAMPLES})
+    file(COPY ${PROJECT_SOURCE_DIR}/docs/formats/samples/${sample} DESTINATION ${corpus})
   endforeach()
   add_test(NAME ${name}
            COMMAND ${name} -max_total_time=${SCANTAG_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=4096
