@@ -1,6 +1,7 @@
 #include "Commands.h"
 
 #include "plugins/sdk/PluginHost.h"
+#include "core/io/IoSupport.h"
 #include "core/model/Model.h"
 #include "core/registration/PickRegistration.h"
 #include "core/rfid/TagTableCsv.h"
@@ -71,16 +72,29 @@ int runPipeline(const RunOptions& opt) {
         model.registration = summary;
     }
 
+    std::optional<std::vector<rfid::TagRecord>> tags;
     if (opt.tags) {
-        // Checked and counted only: no stage matches tags to geometry in this version.
-        auto tags = rfid::readTagTable(*opt.tags);
-        if (!tags) { printError(tags.error().describe()); return 1; }
-        std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+        // Read, checked and carried along; no stage matches tags to geometry in this version.
+        auto read = rfid::readTagTable(*opt.tags);
+        if (!read) { printError(read.error().describe()); return 1; }
+        std::cerr << "tags: " << read->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+        tags = std::move(*read);
     }
 
     std::error_code ec;
     std::filesystem::create_directories(opt.outDir, ec);
     if (ec) { printError("scantag-cli run: " + opt.outDir + ": cannot create folder: " + ec.message()); return 1; }
+    if (tags) {
+        // The canonical text, written atomically: the input may be this very file (the sample does that).
+        const auto tagFile = std::filesystem::path(opt.outDir) / "tags.csv";
+        auto text = rfid::formatTagTable(*tags);
+        if (!text) { printError(text.error().describe()); return 1; }
+        auto file = io::detail::OutputFile::open(tagFile, "scantag-cli run");
+        if (!file) { printError(file.error().describe()); return 1; }
+        (*file)->buffer = std::move(*text);
+        if (auto st = (*file)->commit(); !st) { printError(st.error().describe()); return 1; }
+        model.tags = model::TagTableRef{"tags.csv", tags->size()};
+    }
     const auto out = std::filesystem::path(opt.outDir) / "model.json";
     if (auto st = model::writeModelFile(out, model); !st) { printError(st.error().describe()); return 1; }
     std::size_t points = 0;

@@ -29,6 +29,11 @@ std::string toJson(const Model& model) {
             targets.push_back({{"id", t.id}, {"residual_m", t.residualM}, {"rejected", t.rejected}});
         j["registration"] = {{"rms_m", model.registration->rmsM}, {"targets", targets}};
     }
+    if (model.tags) {
+        json tags = {{"file", model.tags->file}};
+        if (model.tags->count) tags["count"] = *model.tags->count;
+        j["tags"] = tags;
+    }
     return j.dump(1) + "\n";
 }
 
@@ -63,6 +68,23 @@ Result<ScanEntry> readScanEntry(const json& j, const std::string& where) {
         e.worldFromScan = *iso;
     }
     return e;
+}
+
+// Tolerant: a bad entry is a problem of the model, not a reason to refuse the scans.
+std::optional<TagTableRef> readTagsEntry(const json& j, const std::string& who, std::vector<Error>& problems) {
+    auto bad = [&](const std::string& what) {
+        problems.push_back(makeError(ErrorCode::MalformedFile, who + ": \"tags\": " + what + "; tags not loaded"));
+        return std::nullopt;
+    };
+    if (!j.is_object()) return bad("not an object (expected {\"file\": ..., \"count\": N})");
+    const auto file = j.find("file");
+    if (file == j.end() || !file->is_string() || file->get<std::string>().empty()) return bad("missing \"file\"");
+    TagTableRef ref{file->get<std::string>(), std::nullopt};
+    if (const auto count = j.find("count"); count != j.end()) {
+        if (!count->is_number_unsigned()) return bad("\"count\" is not a count");
+        ref.count = count->get<std::size_t>();
+    }
+    return ref;
 }
 
 } // namespace
@@ -105,6 +127,7 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
             }
         model.registration = reg;
     }
+    if (const auto tags = j.find("tags"); tags != j.end()) model.tags = readTagsEntry(*tags, who, model.problems);
     return model;
 }
 
@@ -113,10 +136,12 @@ fs::path modelFileFor(const fs::path& path) {
     return fs::is_directory(path, ec) ? path / "model.json" : path;
 }
 
-fs::path resolveScanFile(const fs::path& modelFile, const ScanEntry& entry) {
-    const fs::path p(entry.file);
+fs::path resolveModelPath(const fs::path& modelFile, const std::string& file) {
+    const fs::path p(file);
     return p.is_absolute() ? p : (modelFile.parent_path() / p).lexically_normal();
 }
+
+fs::path resolveScanFile(const fs::path& modelFile, const ScanEntry& entry) { return resolveModelPath(modelFile, entry.file); }
 
 Result<Model> readModelFile(const fs::path& path) {
     const fs::path file = modelFileFor(path);

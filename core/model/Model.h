@@ -31,11 +31,19 @@ struct RegistrationSummary {
     std::vector<TargetResidual> targets;
 };
 
+// The run's canonical tag table (docs/formats/tags-csv.md), copied next to model.json by
+// `scantag-cli run --tags`. Only a reference: the records stay in the CSV, which is their one home.
+struct TagTableRef {
+    std::string file;                 // as written: absolute, or relative to model.json's folder
+    std::optional<std::size_t> count; // number of tags the run wrote; a reader may warn on a mismatch
+};
+
 struct Model {
     std::vector<ScanEntry> scans;
     std::optional<RegistrationSummary> registration;
-    // Read only: scan entries that could not be used, each naming the file and the entry. They are
-    // skipped so that one broken entry never drops the others.
+    std::optional<TagTableRef> tags;
+    // Read only: scan entries (and a tags entry) that could not be used, each naming the file and
+    // the entry. They are skipped so that one broken entry never drops the others.
     std::vector<Error> problems;
 };
 
@@ -45,7 +53,8 @@ inline constexpr const char* kModelSchema = "scantag.model/1";
 std::string toJson(const Model& model);
 // Parses model.json text. `subject` (usually the file name) prefixes error messages. Fails only when
 // the document as a whole is unusable (not JSON, wrong schema, no scans array); bad scan entries
-// go to Model::problems. Unknown keys are ignored, so newer stages don't break readers.
+// go to Model::problems, and so does an unusable "tags" entry (the scans are still worth opening
+// without their tags). Unknown keys are ignored, so newer stages don't break readers.
 Result<Model> fromJson(const std::string& text, const std::string& subject);
 
 // `path` is a model.json or a folder holding one. Errors: NotFound, IoError, MalformedFile,
@@ -53,7 +62,8 @@ Result<Model> fromJson(const std::string& text, const std::string& subject);
 Result<Model> readModelFile(const std::filesystem::path& path);
 // The model.json beside which relative scan paths resolve, for a file or folder argument.
 std::filesystem::path modelFileFor(const std::filesystem::path& path);
-// An entry's scan file as a usable path: absolute as is, relative against model.json's folder.
+// A file named in model.json as a usable path: absolute as is, relative against model.json's folder.
+std::filesystem::path resolveModelPath(const std::filesystem::path& modelFile, const std::string& file);
 std::filesystem::path resolveScanFile(const std::filesystem::path& modelFile, const ScanEntry& entry);
 // Atomic: writes FILE.tmp then renames, so a crash never leaves a half-written model.json.
 Status writeModelFile(const std::filesystem::path& file, const Model& model);

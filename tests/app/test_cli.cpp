@@ -198,3 +198,52 @@ TEST(CliInfo, EveryImportedFormatThroughThePlugins) {
     EXPECT_NE(laz.err.find("compressed LAS (LAZ) is not supported"), std::string::npos) << laz.err;
     EXPECT_NE(laz.err.find("autzen_trim.laz"), std::string::npos) << laz.err;
 }
+
+TEST(CliRun, TagsAreCopiedNextToModelJsonAndListedInIt) {
+    using namespace scantag;
+    const auto dir = kTmp / "run_tags";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto scan = dir / "one.ply";
+    {
+        std::ofstream ply(scan);
+        ply << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+               "0 0 0\n1 0 0\n0 1 0\n";
+    }
+    // Upper-case EPCs and blanks: the copy is the canonical text, not the input's bytes.
+    const auto input = dir / "reader.csv";
+    {
+        std::ofstream t(input);
+        t << rfid::kTagTableHeader << "\n"
+          << "30340242201D8840009EFC01,wall,,4.5,,2.6,,,,,,1,#AABBCC,1,2,1.2,north wall,-51.5,2,17\n"
+          << "30340242201D8840009EFC02, table ,,,,0.75,,1.2,,,,,,,,,,,,\n";
+    }
+    const auto out = dir / "out";
+    auto r = runProcess(kCli, {"run", scan.string(), "--tags", input.string(), "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto m = model::readModelFile(out);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    ASSERT_TRUE(m->tags.has_value());
+    EXPECT_EQ(m->tags->file, "tags.csv");
+    EXPECT_EQ(m->tags->count, 2u);
+    auto copied = rfid::readTagTable(model::resolveModelPath(out / "model.json", m->tags->file));
+    ASSERT_TRUE(copied.ok()) << copied.error().message;
+    auto original = rfid::readTagTable(input);
+    ASSERT_TRUE(original.ok());
+    EXPECT_EQ(*copied, *original);
+    EXPECT_EQ((*copied)[0].epc, "30340242201d8840009efc01");
+
+    // The input may be the output folder's own tags.csv (as the sample project does).
+    r = runProcess(kCli, {"run", scan.string(), "--tags", (out / "tags.csv").string(), "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto again = rfid::readTagTable(out / "tags.csv");
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    EXPECT_EQ(*again, *original);
+
+    // Without --tags, no entry.
+    r = runProcess(kCli, {"run", scan.string(), "--out", (dir / "out2").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto plain = model::readModelFile(dir / "out2");
+    ASSERT_TRUE(plain.ok());
+    EXPECT_FALSE(plain->tags.has_value());
+}

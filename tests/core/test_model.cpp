@@ -97,3 +97,48 @@ TEST(ModelJson, WriteIsAtomicAndReadable) {
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back->scans[0].points, 5u);
 }
+
+TEST(ModelJson, TagsEntryRoundTripsAndResolvesNextToModelJson) {
+    model::Model m;
+    m.scans.push_back({"scan_00", "scan_00.ply", 10, Eigen::Isometry3d::Identity()});
+    m.tags = model::TagTableRef{"tags.csv", 37};
+    const std::string text = model::toJson(m);
+    EXPECT_NE(text.find("\"tags\""), std::string::npos);
+    auto back = model::fromJson(text, "m.json");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back->tags.has_value());
+    EXPECT_EQ(back->tags->file, "tags.csv");
+    EXPECT_EQ(back->tags->count, 37u);
+    EXPECT_TRUE(back->problems.empty());
+    EXPECT_EQ(model::resolveModelPath("/p/run/model.json", back->tags->file), std::filesystem::path("/p/run/tags.csv"));
+    EXPECT_EQ(model::resolveModelPath("/p/run/model.json", "/abs/t.csv"), std::filesystem::path("/abs/t.csv"));
+    // Without a tag table there is no key at all.
+    m.tags.reset();
+    EXPECT_EQ(model::toJson(m).find("\"tags\""), std::string::npos);
+    // count is optional.
+    auto noCount = model::fromJson(R"({"schema":"scantag.model/1","scans":[],"tags":{"file":"t.csv"}})", "n.json");
+    ASSERT_TRUE(noCount.ok());
+    ASSERT_TRUE(noCount->tags.has_value());
+    EXPECT_FALSE(noCount->tags->count.has_value());
+}
+
+TEST(ModelJson, UnusableTagsEntryIsAProblemNotAFailure) {
+    const char* bad[] = {
+        R"("tags":[{"epc":"3034"}])",          // the array form an older draft of the format planned
+        R"("tags":{"count":3})",               // no file
+        R"("tags":{"file":""})",               // empty file
+        R"("tags":{"file":"t.csv","count":-2})", // not a count
+        R"("tags":"tags.csv")",
+    };
+    for (const char* entry : bad) {
+        const std::string text =
+            std::string(R"({"schema":"scantag.model/1","scans":[{"file":"a.ply"}],)") + entry + "}";
+        auto m = model::fromJson(text, "run/model.json");
+        ASSERT_TRUE(m.ok()) << entry << ": " << m.error().message;
+        EXPECT_EQ(m->scans.size(), 1u) << entry;
+        EXPECT_FALSE(m->tags.has_value()) << entry;
+        ASSERT_EQ(m->problems.size(), 1u) << entry;
+        EXPECT_NE(m->problems[0].message.find("run/model.json"), std::string::npos) << m->problems[0].message;
+        EXPECT_NE(m->problems[0].message.find("\"tags\""), std::string::npos) << m->problems[0].message;
+    }
+}
