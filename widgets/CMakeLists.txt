@@ -7,9 +7,12 @@ set(widgets_view_sources
   view/PickResult.h
   view/ScanLayer.cpp
   view/ScanLayer.h
+  view/Marker.h
+  view/MarkerLayer.cpp
+  view/MarkerLayer.h
 )
 set(widgets_view_vtk_modules
-  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 # --- end view ---
 
 # --- panels and shell (h-shell) ---
@@ -35,6 +38,16 @@ set(widgets_shell_libs
 )
 # --- end panels and shell ---
 
+# --- tags panel (h-tagsgui) ---
+set(widgets_tags_sources
+  shell/TagCollection.cpp shell/TagCollection.h
+  panels/TagFields.cpp panels/TagFields.h
+  panels/TagCommands.cpp panels/TagCommands.h
+  panels/TagTableModel.cpp panels/TagTableModel.h
+  panels/TagMarkerLink.cpp panels/TagMarkerLink.h
+)
+# --- end tags panel ---
+
 # --- parameter forms (lead) ---
 set(widgets_params_sources
   params/ParameterForm.cpp
@@ -42,7 +55,8 @@ set(widgets_params_sources
 )
 # --- end parameter forms ---
 
-add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_params_sources})
+add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_tags_sources}
+  ${widgets_params_sources})
 add_library(scantag::widgets ALIAS scantag_widgets)
 set_target_properties(scantag_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(scantag_widgets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "widgets/panels/ReviewPanel.h"
 #include "widgets/panels/ScansPanel.h"
 #include "widgets/panels/StructurePanel.h"
+#include "widgets/panels/TagMarkerLink.h"
 #include "widgets/panels/TagsPanel.h"
 #include "widgets/panels/WelcomePanel.h"
 #include "widgets/shell/MessageBar.h"
@@ -257,6 +258,8 @@ void MainWindow::wireSession() {
                                   .arg(pick.world.z(), 0, 'f', 3));
     });
     connect(runner_.get(), &widgets::TaskRunner::logMessage, logPanel_, &widgets::LogPanel::addMessage);
+    connect(tagsPanel_, &widgets::TagsPanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
+    new widgets::TagMarkerLink(tagsPanel_, view_); // owned by the panel: tag markers, selection, fly-to
     connect(runner_.get(), &widgets::TaskRunner::taskFinished, this,
             [this](widgets::TaskRunner::TaskId, const QString& name, bool ok, bool cancelled, const QString& message) {
                 if (cancelled)
@@ -298,6 +301,8 @@ void MainWindow::openPaths(const QStringList& paths) {
                     problems);
             for (const auto& p : result->openedInputs) recent_->add(QString::fromStdString(p.string()));
             scans_->add(std::move(result->scans));
+            for (auto& table : result->tagTables)
+                tagsPanel_->addTags(std::move(table.tags), tr("Load tags from %1").arg(QString::fromStdString(table.file.string())));
         });
 }
 

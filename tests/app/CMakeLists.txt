@@ -7,6 +7,7 @@ add_dependencies(test_cli scantag-cli scantag-sim)
 if(SCANTAG_BUILD_GUI)
   scantag_add_test(NAME test_gui_shell LABEL gui
     SOURCES test_gui_qtapp.cpp test_gui_taskrunner.cpp test_gui_mainwindow.cpp test_gui_project.cpp GuiTestFiles.h
+      test_gui_tags.cpp
     LIBS scantag::gui_app scantag::plugins scantag::widgets scantag_resources Qt6::Test)
   target_include_directories(test_gui_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -11,3 +11,8 @@ target_link_libraries(bench_point_cloud_view PRIVATE scantag::widgets Qt6::Test)
 scantag_add_test(NAME test_widgets_params LABEL gui
   SOURCES test_parameter_form.cpp QtAppEnvironment.cpp
   LIBS scantag::widgets Qt6::Test)
+
+# The Tags panel: table, editing with undo, import/export, markers, search and fly-to (h-tagsgui).
+scantag_add_test(NAME test_widgets_tags LABEL gui
+  SOURCES test_tags_panel.cpp ViewTestScene.cpp QtAppEnvironment.cpp
+  LIBS scantag::widgets Qt6::Test)

@@ -1,6 +1,7 @@
 #include "widgets/shell/ScanLoader.h"
 
 #include "core/model/Model.h"
+#include "core/rfid/TagTableCsv.h"
 
 #include <algorithm>
 #include <cctype>
@@ -48,6 +49,19 @@ void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJ
                                          "model.json reader: " + modelFile.string() + ": lists no usable scans"));
     ctx.info("Project " + modelFile.string() + ": " + std::to_string(manifest->scans.size()) + " scans listed");
     for (auto& e : manifest->scans) jobs.push_back({model::resolveScanFile(modelFile, e), e, inputIndex});
+    if (manifest->tags) {
+        const fs::path tagFile = model::resolveModelPath(modelFile, manifest->tags->file);
+        auto tags = rfid::readTagTable(tagFile);
+        if (!tags) {
+            out.problems.push_back(tags.error());
+            return;
+        }
+        if (manifest->tags->count && *manifest->tags->count != tags->size())
+            ctx.warn(tagFile.filename().string() + ": model.json records " + std::to_string(*manifest->tags->count) +
+                     " tags, the file has " + std::to_string(tags->size()));
+        ctx.info("Project " + modelFile.string() + ": " + std::to_string(tags->size()) + " tags from " + tagFile.string());
+        out.tagTables.push_back({tagFile, std::move(*tags)});
+    }
 }
 
 std::vector<FileJob> planJobs(const std::vector<fs::path>& inputs, const io::ImporterRegistry& importers, LoadedScans& out,

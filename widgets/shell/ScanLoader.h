@@ -1,7 +1,8 @@
 #pragma once
 // loadScanInputs: what File > Open and the command line hand to a task. Each input is
 //  - a scan file in any format the registry's importers read,
-//  - a model.json, whose listed scans are read and given their world_from_scan, or
+//  - a model.json, whose listed scans are read and given their world_from_scan, and whose tag
+//    table (its optional "tags" entry) is read too, or
 //  - a folder: its model.json if it has one, otherwise every file in it with an extension an
 //    importer claims, in name order.
 // Qt-free and reentrant; runs on a worker thread. Progress spans all files. A file that fails is
@@ -10,6 +11,7 @@
 #include "core/base/Result.h"
 #include "core/geometry/Scan.h"
 #include "core/io/ImporterRegistry.h"
+#include "core/rfid/TagRecord.h"
 #include "core/tasks/TaskContext.h"
 
 #include <filesystem>
@@ -18,8 +20,15 @@
 
 namespace scantag::widgets {
 
+// A model.json's tag table, as read (canonical CSV, checked row by row).
+struct LoadedTagTable {
+    std::filesystem::path file;
+    std::vector<rfid::TagRecord> tags;
+};
+
 struct LoadedScans {
     std::vector<std::shared_ptr<const scantag::Scan>> scans;
+    std::vector<LoadedTagTable> tagTables; // one per model.json with a readable "tags" entry
     std::vector<Error> problems;
     std::vector<std::filesystem::path> openedInputs; // inputs that gave at least one scan, for Recent files
 };

@@ -4,8 +4,10 @@
 #include "core/view/RobustBounds.h"
 #include "core/view/ScreenPick.h"
 #include "core/view/TurntableCamera.h"
+#include "widgets/view/MarkerLayer.h"
 #include "widgets/view/ScanLayer.h"
 
+#include <QElapsedTimer>
 #include <QEvent>
 #include <QGuiApplication>
 #include <QKeyEvent>
@@ -18,6 +20,7 @@
 #include <QtGui/qguiapplication_platform.h>
 
 #include <vtkCamera.h>
+#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -40,6 +43,8 @@ constexpr double kBackground[3] = {0.11, 0.11, 0.13};
 struct PointCloudView::Impl {
     vtkSmartPointer<vtkRenderWindow> window;
     vtkSmartPointer<vtkRenderer> renderer;
+    vtkSmartPointer<vtkRenderer> overlay; // markers, drawn over the clouds with the same camera
+    std::unique_ptr<MarkerLayer> markers;
     WId boundWindowId = 0;
     QPointer<QWindow> watchedSurface; // our native QWindow, to hear before X destroys it
 
@@ -53,6 +58,12 @@ struct PointCloudView::Impl {
     bool lodShown = false;
     float pointSizePx = kDefaultPointSizePx;
     QTimer settle;
+
+    // Camera flight to a marker: from (focal, distance) to the target, eased over kFlightMs.
+    QTimer flightTimer;
+    QElapsedTimer flightClock;
+    Eigen::Vector3d flightFrom = Eigen::Vector3d::Zero(), flightTo = Eigen::Vector3d::Zero();
+    double flightFromDistance = 1.0, flightToDistance = 1.0;
 
     bool pickMode = false;
     Qt::MouseButton dragButton = Qt::NoButton;
@@ -109,6 +120,8 @@ struct PointCloudView::Impl {
                 box.extend(layers[i]->displayedPose() * corner - viewOrigin);
             }
         }
+        if (markers && markers->visible())
+            for (const auto& m : markers->markers()) box.extend(m.world - viewOrigin);
         return box;
     }
 
@@ -119,7 +132,20 @@ struct PointCloudView::Impl {
         c->SetPosition(p.x(), p.y(), p.z());
         c->SetViewUp(up.x(), up.y(), up.z());
         c->SetViewAngle(camera.viewAngleDeg);
-        renderer->ResetCameraClippingRange();
+        // One clipping range for both layers (they share the camera), or markers outside the
+        // clouds' bounds would be clipped away.
+        double b[6], o[6];
+        renderer->ComputeVisiblePropBounds(b);
+        overlay->ComputeVisiblePropBounds(o);
+        if (vtkMath::AreBoundsInitialized(o)) {
+            if (!vtkMath::AreBoundsInitialized(b)) std::copy(o, o + 6, b);
+            for (int k = 0; k < 3; ++k) {
+                b[2 * k] = std::min(b[2 * k], o[2 * k]);
+                b[2 * k + 1] = std::max(b[2 * k + 1], o[2 * k + 1]);
+            }
+        }
+        if (vtkMath::AreBoundsInitialized(b)) renderer->ResetCameraClippingRange(b);
+        else renderer->ResetCameraClippingRange();
     }
 
     view::PickCamera pickCamera(const QSize& physicalSize) const {
@@ -146,8 +172,15 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(std::make_
 
     d_->renderer = vtkSmartPointer<vtkRenderer>::New();
     d_->renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+    d_->overlay = vtkSmartPointer<vtkRenderer>::New();
+    d_->overlay->SetLayer(1);
+    d_->overlay->SetActiveCamera(d_->renderer->GetActiveCamera());
+    d_->overlay->InteractiveOff();
+    d_->markers = std::make_unique<MarkerLayer>(d_->overlay);
     d_->window = vtkSmartPointer<vtkRenderWindow>::New();
+    d_->window->SetNumberOfLayers(2);
     d_->window->AddRenderer(d_->renderer);
+    d_->window->AddRenderer(d_->overlay);
     d_->window->SetMultiSamples(0); // points are single pixels wide; MSAA only costs fill rate here
 
     d_->settle.setSingleShot(true);
@@ -157,12 +190,29 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(std::make_
         d_->showLod(false);
         update();
     });
+    d_->flightTimer.setInterval(16);
+    connect(&d_->flightTimer, &QTimer::timeout, this, [this] {
+        const double t = std::min(1.0, double(d_->flightClock.elapsed()) / kFlightMs);
+        const double s = t * t * (3.0 - 2.0 * t); // smoothstep: starts and ends gently
+        d_->camera.focalPoint = d_->flightFrom + s * (d_->flightTo - d_->flightFrom);
+        d_->camera.distanceM = d_->flightFromDistance + s * (d_->flightToDistance - d_->flightFromDistance);
+        d_->showLod(t < 1.0);
+        if (t >= 1.0) {
+            d_->flightTimer.stop();
+            d_->camera.focalPoint = d_->flightTo;
+            d_->camera.distanceM = d_->flightToDistance;
+            emit flightFinished();
+        }
+        update();
+    });
 }
 
 PointCloudView::~PointCloudView() {
     // Release the GL context while our X window still exists; after QWidget's destructor it is gone.
     d_->settle.stop();
+    d_->flightTimer.stop();
     d_->layers.clear();
+    d_->markers.reset();
     if (d_->boundWindowId) d_->window->Finalize();
 }
 
@@ -193,9 +243,76 @@ void PointCloudView::setScans(std::vector<std::shared_ptr<const Scan>> scans) {
     }
     d_->recolour();
     d_->rebuildLod();
+    if (wasEmpty) d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin); // the origin moved
     if (wasEmpty && d_->totalPoints() > 0) fitAll();
     update();
 }
+
+void PointCloudView::setMarkers(std::vector<Marker> markers) {
+    if (d_->totalPoints() == 0 && d_->markers->markers().empty() && !markers.empty())
+        d_->viewOrigin = markers.front().world; // keep the floats small for markers alone too
+    d_->markers->setMarkers(std::move(markers), d_->viewOrigin);
+    update();
+}
+
+const std::vector<Marker>& PointCloudView::markers() const { return d_->markers->markers(); }
+
+void PointCloudView::setHighlightedMarker(std::optional<std::size_t> index) {
+    d_->markers->setHighlighted(index);
+    update();
+}
+
+std::optional<std::size_t> PointCloudView::highlightedMarker() const { return d_->markers->highlighted(); }
+
+void PointCloudView::setMarkersVisible(bool on) {
+    d_->markers->setVisible(on);
+    update();
+}
+
+bool PointCloudView::markersVisible() const { return d_->markers->visible(); }
+
+std::optional<std::size_t> PointCloudView::markerAt(QPoint widgetPixel, int radiusPx) const {
+    if (!d_->markers->visible()) return std::nullopt;
+    const QPointF cursor(widgetPixel.x() + 0.5, widgetPixel.y() + 0.5);
+    std::optional<std::size_t> best;
+    double bestPx = radiusPx;
+    const auto& all = d_->markers->markers();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const auto p = projectToWidget(all[i].world);
+        if (!p) continue;
+        const double dist = std::hypot(p->x() - cursor.x(), p->y() - cursor.y());
+        if (dist <= bestPx) {
+            bestPx = dist;
+            best = i;
+        }
+    }
+    return best;
+}
+
+void PointCloudView::flyToMarker(std::size_t index, bool animate) {
+    const auto& all = d_->markers->markers();
+    if (index >= all.size()) return;
+    d_->flightFrom = d_->camera.focalPoint;
+    d_->flightFromDistance = d_->camera.distanceM;
+    d_->flightTo = all[index].world - d_->viewOrigin;
+    d_->flightToDistance = std::min(d_->camera.distanceM, kFlyToDistanceM);
+    if (!animate) {
+        d_->flightTimer.stop();
+        d_->camera.focalPoint = d_->flightTo;
+        d_->camera.distanceM = d_->flightToDistance;
+        update();
+        emit flightFinished();
+        return;
+    }
+    d_->flightClock.start();
+    d_->flightTimer.start();
+}
+
+bool PointCloudView::isFlying() const { return d_->flightTimer.isActive(); }
+
+Eigen::Vector3d PointCloudView::cameraFocalPoint() const { return d_->viewOrigin + d_->camera.focalPoint; }
+
+double PointCloudView::cameraDistance() const { return d_->camera.distanceM; }
 
 std::size_t PointCloudView::scanCount() const { return d_->layers.size(); }
 
@@ -227,6 +344,7 @@ void PointCloudView::setColourMode(ColourMode mode) {
 ColourMode PointCloudView::colourMode() const { return d_->mode; }
 
 void PointCloudView::fitAll() {
+    d_->flightTimer.stop();
     d_->camera.fit(d_->viewLocalBounds(), double(std::max(1, width())) / std::max(1, height()));
     update();
 }
@@ -375,6 +493,7 @@ void PointCloudView::resizeEvent(QResizeEvent* e) {
 }
 
 void PointCloudView::mousePressEvent(QMouseEvent* e) {
+    d_->flightTimer.stop(); // the user takes the camera over
     d_->dragButton = e->button();
     d_->pressPos = d_->lastPos = e->position().toPoint();
     d_->dragged = false;
@@ -400,7 +519,12 @@ void PointCloudView::mouseMoveEvent(QMouseEvent* e) {
 void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
     const bool click = e->button() == Qt::LeftButton && d_->dragButton == Qt::LeftButton && !d_->dragged;
     d_->dragButton = Qt::NoButton;
-    if (click && d_->pickMode) {
+    if (!click) return;
+    if (const auto marker = markerAt(e->position().toPoint())) {
+        emit markerPicked(d_->markers->markers()[*marker].id);
+        return;
+    }
+    if (d_->pickMode) {
         if (const auto hit = pickAt(e->position().toPoint())) emit pointPicked(*hit);
     }
 }
@@ -408,6 +532,7 @@ void PointCloudView::mouseReleaseEvent(QMouseEvent* e) {
 void PointCloudView::wheelEvent(QWheelEvent* e) {
     const double steps = e->angleDelta().y() / 120.0;
     if (steps == 0.0) return;
+    d_->flightTimer.stop();
     const QPointF p = e->position();
     const Eigen::Vector3d anchor = d_->camera.focalPlanePoint({p.x(), p.y()}, width(), height());
     d_->camera.zoomTowards(std::pow(kZoomPerWheelStep, steps), anchor);

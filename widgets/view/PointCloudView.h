@@ -18,8 +18,13 @@
 //   F                 fit all          7 or T   top view (x right, y up)
 //   1                 front view (looking along +y)   3   side view (looking along -x)
 //   + / -             larger / smaller points
+//   left click on a marker   emits markerPicked (in any mode; markers win over points)
+//
+// Markers (setMarkers): labelled points drawn over the clouds (never hidden by them), e.g. RFID
+// inventory items; one may be highlighted, and flyToMarker moves the camera to one.
 #include "core/geometry/Scan.h"
 #include "core/view/Colouring.h"
+#include "widgets/view/Marker.h"
 #include "widgets/view/PickResult.h"
 
 #include <QWidget>
@@ -70,6 +75,27 @@ public:
     // Where a world point appears in widget coordinates (logical pixels); empty if off-camera.
     std::optional<QPointF> projectToWidget(const Eigen::Vector3d& world) const;
 
+    // Replaces all markers; the highlight is kept when its index still exists.
+    void setMarkers(std::vector<Marker> markers);
+    const std::vector<Marker>& markers() const;
+    // Index into markers(), or none.
+    void setHighlightedMarker(std::optional<std::size_t> index);
+    std::optional<std::size_t> highlightedMarker() const;
+    void setMarkersVisible(bool on);
+    bool markersVisible() const;
+    // Nearest visible marker whose centre projects within radiusPx of widgetPixel (logical pixels).
+    std::optional<std::size_t> markerAt(QPoint widgetPixel, int radiusPx = 10) const;
+    // Moves the focal point onto the marker (closing in to at most kFlyToDistanceM, keeping the
+    // viewing direction), over kFlightMs when animate is true, at once otherwise. Emits
+    // flightFinished when the camera has arrived. Out of range: ignored.
+    static constexpr double kFlyToDistanceM = 4.0;
+    static constexpr int kFlightMs = 450;
+    void flyToMarker(std::size_t index, bool animate = true);
+    bool isFlying() const;
+    // What the camera looks at and orbits, in world metres.
+    Eigen::Vector3d cameraFocalPoint() const;
+    double cameraDistance() const;
+
     std::size_t pointCount() const;
     std::size_t drawnPointCount() const; // < pointCount() while the LOD subset is shown
     void setLodBudget(std::size_t points); // points drawn while the camera moves
@@ -88,6 +114,8 @@ public:
 signals:
     void pointPicked(scantag::widgets::PickResult result);
     void colourModeChanged(scantag::widgets::ColourMode mode);
+    void markerPicked(QString id);
+    void flightFinished();
 
 protected:
     bool event(QEvent* e) override;
