@@ -3,6 +3,8 @@
 #include "RunProcess.h"
 
 #include "core/geometry/Scan.h"
+#include "core/model/Model.h"
+#include "core/rfid/TagTableCsv.h"
 #include "core/sim/SceneGenerator.h"
 #include "core/sim/ScanSimulator.h"
 

@@ -5,7 +5,6 @@
 #include "widgets/panels/TagTableModel.h"
 #include "widgets/panels/TagsPanel.h"
 #include "widgets/shell/TagCollection.h"
-#include "widgets/view/MarkerLayer.h"
 #include "widgets/view/PointCloudView.h"
 
 #include "ViewTestScene.h"
@@ -138,8 +137,14 @@ TEST(TagsPanel, EditsAreValidatedAndUndoable) {
     EXPECT_EQ(tags.at(0).heightM, 2.75);
 
     // Units convert to metres.
-    ASSERT_TRUE(view->setData(cell(panel, 0, TagColumn::LengthM), "450 cm"));
+    ASSERT_TRUE(view->setData(cell(panel, 0, TagColumn::LengthM), "520 cm"));
+    EXPECT_DOUBLE_EQ(*tags.at(0).lengthM, 5.2);
+    ASSERT_TRUE(view->setData(cell(panel, 0, TagColumn::LengthM), "4500mm"));
     EXPECT_DOUBLE_EQ(*tags.at(0).lengthM, 4.5);
+    // The same value again is no edit: no undo step, no complaint.
+    const int before = stack->count();
+    EXPECT_FALSE(view->setData(cell(panel, 0, TagColumn::LengthM), "4.5 m"));
+    EXPECT_EQ(stack->count(), before);
     ASSERT_TRUE(view->setData(cell(panel, 1, TagColumn::AreaM2), "1.5 m²"));
     EXPECT_DOUBLE_EQ(*tags.at(1).areaM2, 1.5);
 
@@ -320,7 +325,8 @@ protected:
 TEST_F(TagsInViewTest, TagsWithPositionsBecomeMarkersThatShowOnScreen) {
     ASSERT_EQ(view->markers().size(), 3u); // the sofa has no position
     EXPECT_EQ(view->markers()[1].id, kEpc[1]);
-    EXPECT_TRUE(view->markers()[1].text.startsWith("desk\n"));
+    EXPECT_EQ(view->markers()[1].text, QString("desk  ") + QChar(0x2026) + "001a86");
+    EXPECT_EQ(view->markers()[1].detail, QString("desk\n") + kEpc[1]);
     view->viewTop();
     const QImage img = shot("tags_markers_top.png");
     const auto isMarker = [](QRgb c) { return test::isNear(c, 255, 140, 0, 40); };

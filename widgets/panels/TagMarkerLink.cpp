@@ -31,9 +31,11 @@ std::vector<Marker> TagMarkerLink::markersFor(const std::vector<rfid::TagRecord>
     for (const auto& t : tags) {
         if (!t.position) continue;
         const QString epc = QString::fromStdString(t.epc);
-        const QString tail = epc.size() <= 10 ? epc : QChar(0x2026) + epc.right(8);
+        // One short line per marker keeps a room full of them legible; the highlighted one shows
+        // the whole EPC.
+        const QString tail = epc.size() <= 8 ? epc : QChar(0x2026) + epc.right(6);
         const QString name = t.label.empty() ? QString::fromUtf8(rfid::toString(t.element).data()) : QString::fromStdString(t.label);
-        out.push_back({epc, *t.position, name + QLatin1Char('\n') + tail});
+        out.push_back({epc, *t.position, name + QStringLiteral("  ") + tail, name + QLatin1Char('\n') + epc});
     }
     return out;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // TagMarkerLink: keeps the 3D view's markers in step with the Tags panel. Tags with a position
-// become labelled markers (label, then the EPC's last digits); selecting a tag highlights its
+// become labelled markers (label and the EPC's last digits; the whole EPC when highlighted); selecting a tag highlights its
 // marker; a search hit flies the camera there; clicking a marker selects its tag. Matched-element
 // highlighting waits for the structure stage, which has no elements in the view yet. Owned by the
 // panel (a child QObject); GUI thread only.

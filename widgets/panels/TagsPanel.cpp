@@ -18,6 +18,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSplitter>
+#include <QStyle>
 #include <QTableView>
 #include <QToolButton>
 #include <QUndoStack>
@@ -121,6 +122,10 @@ TagsPanel::TagsPanel(QWidget* parent)
         refreshSummary();
         refreshHits();
     });
+    connect(tags_, &TagCollection::reset, this, [this] {
+        // Fitting columns reads every row; past a few thousand the user can drag the headers.
+        if (tags_->count() <= 2000) table_->resizeColumnsToContents();
+    });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
         emit tagSelected(current.isValid() ? current.data(TagTableModel::kEpcRole).toString() : QString());
     });
@@ -161,8 +166,13 @@ void TagsPanel::bindUndoActions() {
             addAction(a);
         }
     }
+    // Icons only: the actions' texts ("Undo Edit height of tag ...") are long; they show as tooltips.
+    undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+    redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
     undo_->setDefaultAction(undo);
     redo_->setDefaultAction(redo);
+    undo_->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    redo_->setToolButtonStyle(Qt::ToolButtonIconOnly);
 }
 
 void TagsPanel::setScanCount(int scans) {

@@ -10,6 +10,7 @@
 // Ctrl+Z / Ctrl+Shift+Z inside the panel), so it works standalone.
 #include "core/rfid/TagRecord.h"
 #include "core/tasks/TaskContext.h"
+#include "widgets/tasks/TaskRunner.h" // Q_DECLARE_METATYPE(scantag::LogLevel), for logMessage
 
 #include <QPointer>
 #include <QUndoStack>

@@ -10,6 +10,7 @@ struct Marker {
     QString id;                                      // the caller's key (the tag's EPC); reported back by markerPicked
     Eigen::Vector3d world = Eigen::Vector3d::Zero(); // world metres
     QString text;                                    // the label drawn next to it (may hold a line break)
+    QString detail;                                  // drawn instead of text while highlighted; empty: text
 };
 
 } // namespace scantag::widgets

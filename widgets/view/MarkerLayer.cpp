@@ -46,7 +46,7 @@ vtkSmartPointer<vtkActor> sphereActor(vtkPolyData* data, const double rgb[3], fl
 
 vtkSmartPointer<vtkBillboardTextActor3D> label(const Marker& m, const Eigen::Vector3d& local, bool highlighted) {
     auto a = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-    a->SetInput(m.text.toUtf8().constData());
+    a->SetInput((highlighted && !m.detail.isEmpty() ? m.detail : m.text).toUtf8().constData());
     a->SetPosition(local.x(), local.y(), local.z());
     a->SetDisplayOffset(12, 8); // right of and above the sphere, so the marker itself stays visible
     vtkTextProperty* tp = a->GetTextProperty();
@@ -70,12 +70,14 @@ MarkerLayer::~MarkerLayer() {
     if (pointsActor_) overlay_->RemoveActor(pointsActor_);
     if (highlightActor_) overlay_->RemoveActor(highlightActor_);
     if (highlightLabel_) overlay_->RemoveActor(highlightLabel_);
-    for (auto& l : labels_) overlay_->RemoveActor(l);
+    for (auto& l : labels_)
+        if (l) overlay_->RemoveActor(l);
 }
 
 void MarkerLayer::setMarkers(std::vector<Marker> markers, const Eigen::Vector3d& viewOrigin) {
     if (pointsActor_) overlay_->RemoveActor(pointsActor_);
-    for (auto& l : labels_) overlay_->RemoveActor(l);
+    for (auto& l : labels_)
+        if (l) overlay_->RemoveActor(l);
     labels_.clear();
     pointsActor_ = nullptr;
     markers_ = std::move(markers);
@@ -88,11 +90,12 @@ void MarkerLayer::setMarkers(std::vector<Marker> markers, const Eigen::Vector3d&
         pointsActor_ = sphereActor(points_, kMarkerRgb, kMarkerSizePx);
         pointsActor_->SetVisibility(visible_);
         overlay_->AddActor(pointsActor_);
+        labels_.resize(markers_.size());
         for (std::size_t i = 0; i < markers_.size() && i < kMaxLabels; ++i) {
             if (markers_[i].text.isEmpty()) continue;
-            labels_.push_back(label(markers_[i], local[i], false));
-            labels_.back()->SetVisibility(visible_);
-            overlay_->AddActor(labels_.back());
+            labels_[i] = label(markers_[i], local[i], false);
+            labels_[i]->SetVisibility(visible_);
+            overlay_->AddActor(labels_[i]);
         }
     }
     rebuildHighlight();
@@ -109,6 +112,9 @@ void MarkerLayer::rebuildHighlight() {
     if (highlightLabel_) overlay_->RemoveActor(highlightLabel_);
     highlightActor_ = nullptr;
     highlightLabel_ = nullptr;
+    // The highlighted marker's own label gives way to the larger one drawn below.
+    for (std::size_t i = 0; i < labels_.size(); ++i)
+        if (labels_[i]) labels_[i]->SetVisibility(visible_ && (!highlighted_ || *highlighted_ != i));
     if (!highlighted_) return;
     const Marker& m = markers_[*highlighted_];
     const Eigen::Vector3d local = m.world - viewOrigin_;
@@ -116,7 +122,7 @@ void MarkerLayer::rebuildHighlight() {
     highlightActor_ = sphereActor(highlightPoint_, kHighlightRgb, kHighlightSizePx);
     highlightActor_->SetVisibility(visible_);
     overlay_->AddActor(highlightActor_);
-    if (!m.text.isEmpty()) {
+    if (!m.text.isEmpty() || !m.detail.isEmpty()) {
         highlightLabel_ = label(m, local, true);
         highlightLabel_->SetVisibility(visible_);
         overlay_->AddActor(highlightLabel_);
@@ -128,7 +134,8 @@ void MarkerLayer::setVisible(bool on) {
     if (pointsActor_) pointsActor_->SetVisibility(on);
     if (highlightActor_) highlightActor_->SetVisibility(on);
     if (highlightLabel_) highlightLabel_->SetVisibility(on);
-    for (auto& l : labels_) l->SetVisibility(on);
+    for (std::size_t i = 0; i < labels_.size(); ++i)
+        if (labels_[i]) labels_[i]->SetVisibility(on && (!highlighted_ || *highlighted_ != i));
 }
 
 } // namespace scantag::widgets
