@@ -163,7 +163,7 @@ void MainWindow::createDocks() {
     tabifyDockWidget(tags, review);
     tags->raise();
     resizeDocks({scans, reg}, {300, 200}, Qt::Vertical);
-    resizeDocks({scans, tags}, {430, 280}, Qt::Horizontal);
+    resizeDocks({scans, tags}, {430, 400}, Qt::Horizontal);
     resizeDocks({logDock_}, {160}, Qt::Vertical);
 }
 

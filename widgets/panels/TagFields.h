@@ -29,7 +29,8 @@ namespace scantag::widgets {
 class TagCollection;
 
 enum class TagColumn : int {
-    Epc, Label, Status, Element, Kind, LengthM, WidthM, HeightM, DepthM, AreaM2, VolumeM3, LegLengthM,
+    // Label and status first: what a narrow dock should show before it scrolls.
+    Label, Status, Epc, Element, Kind, LengthM, WidthM, HeightM, DepthM, AreaM2, VolumeM3, LegLengthM,
     LegSeparationM, Openings, Colour, X, Y, Z, RssiDbm, Antenna, ReadCount, Count
 };
 inline constexpr int kTagColumnCount = int(TagColumn::Count);
