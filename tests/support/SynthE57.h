@@ -2,8 +2,10 @@
 // Test-only E57 writer: lays out a file header, binary sections and an XML section in the logical
 // byte stream, then cuts it into 1024-byte pages with CRC-32C, so tests control every byte the
 // reader sees (packet boundaries, bit packing, counts) without a third-party writer.
+// Shared by the reader tests (tests/core) and the import benchmark (tests/bench); no gtest here.
 #include "core/io/e57/E57Crc.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -23,11 +25,18 @@ void put(std::string& s, T v) {
 // LSB-first bit packing, as E57 bytestreams for Integer/ScaledInteger fields.
 class BitWriter {
 public:
+    // Up to 64 bits of v, a byte's worth at a time (the benchmark packs tens of millions of values).
     void write(std::uint64_t v, int bits) {
-        for (int i = 0; i < bits; ++i) {
-            if (used_ % 8 == 0) bytes.push_back(0);
-            if ((v >> i) & 1) bytes.back() = char(bytes.back() | (1 << (used_ % 8)));
-            ++used_;
+        if (bits < 64) v &= (std::uint64_t(1) << bits) - 1;
+        while (bits > 0) {
+            const int used = int(used_ % 8);
+            if (used == 0) bytes.push_back(0);
+            const int take = std::min(8 - used, bits);
+            const auto part = static_cast<unsigned>(v & ((1u << take) - 1));
+            bytes.back() = char(static_cast<unsigned char>(bytes.back()) | (part << used));
+            v >>= take;
+            bits -= take;
+            used_ += std::uint64_t(take);
         }
     }
     std::string bytes;
