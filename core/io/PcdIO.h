@@ -12,7 +12,9 @@
 // planes: all x, then all y, ...). Types F (4, 8 bytes), U and I (1, 2, 4, 8 bytes).
 // Fields used (names case-insensitive): x y z; intensity (as stored, no rescaling); rgb (packed
 // into the bits of a float, PCL's PointXYZRGB) and rgba (uint32, PointXYZRGBA) -> 8-bit RGB;
-// normal_x normal_y normal_z. Every other field (curvature, label, COUNT > 1 descriptors, ...) is
+// without those, three separate channels r g b (or red green blue) of any type: 8-bit and float
+// values taken as 0..255 (rounded, clamped), 16-bit integers scaled by 255/65535; normal_x
+// normal_y normal_z. Every other field (curvature, label, COUNT > 1 descriptors, ...) is
 // skipped by its declared size. Fields used must have COUNT 1.
 // Organised clouds (HEIGHT > 1) get a GridLayout rows = HEIGHT, cols = WIDTH, point i of the file
 // in row i / WIDTH, column i % WIDTH; points with a non-finite x, y or z are invalid cells and are

@@ -176,6 +176,58 @@ TEST(PcdSynthetic, AsciiRgbAsBitsOrAsFloatText) {
     }
 }
 
+// Colour as three fields (uchar each, as Open3D-era and hand-written files carry it, or 16-bit
+// as LAS-derived ones), in every encoding; a packed rgba field wins over stray channels.
+TEST(PcdSynthetic, SeparateColourChannels) {
+    const std::size_t n = 40;
+    std::vector<std::vector<double>> v;
+    for (std::size_t i = 0; i < n; ++i) v.push_back({double(i), 0.5 * double(i), 2.0, double(i * 6 % 256), double(255 - i), double(i * 11 % 256)});
+    auto expectColours = [&](const Cloud& c, const char* what) {
+        ASSERT_EQ(c.size(), n) << what;
+        ASSERT_TRUE(c.hasRgb()) << what;
+        for (std::size_t i = 0; i < n; ++i)
+            ASSERT_EQ(c.rgb[i], (Rgb8{std::uint8_t(i * 6 % 256), std::uint8_t(255 - i), std::uint8_t(i * 11 % 256)})) << what << " point " << i;
+        expectPoint(c, 7, 7.0, 3.5, 2.0);
+    };
+    for (const char* names : {"rgb", "red"}) {
+        const bool shortNames = std::string(names) == "rgb";
+        const std::vector<SynthField> fields{{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1},
+                                             {shortNames ? "r" : "Red", 'U', 1, 1}, {shortNames ? "g" : "Green", 'U', 1, 1},
+                                             {shortNames ? "b" : "Blue", 'U', 1, 1}};
+        for (const auto& [what, bytes] : {std::pair<const char*, std::string>{"binary", pcdBinary(fields, v, n, 1)},
+                                          {"compressed", pcdCompressed(fields, v, n, 1)}, {"ascii", asciiOf(fields, v, n, 1)}}) {
+            auto r = parsePcdBytes(bytes, "channels.pcd");
+            ASSERT_TRUE(r.ok()) << what << ": " << r.error().describe();
+            expectColours(r->scans[0].cloud, what);
+        }
+    }
+    // 16-bit channels: 257 * c reads back as c.
+    std::vector<std::vector<double>> wide = v;
+    for (auto& p : wide)
+        for (int k = 3; k < 6; ++k) p[std::size_t(k)] *= 257.0;
+    const std::vector<SynthField> f16{{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}, {"r", 'U', 2, 1}, {"g", 'U', 2, 1}, {"b", 'U', 2, 1}};
+    auto r16 = parsePcdBytes(pcdBinary(f16, wide, n, 1), "channels16.pcd");
+    ASSERT_TRUE(r16.ok()) << r16.error().describe();
+    expectColours(r16->scans[0].cloud, "16-bit");
+
+    // Two of three channels are no colour.
+    const std::vector<SynthField> two{{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}, {"r", 'U', 1, 1}, {"g", 'U', 1, 1}};
+    std::vector<std::vector<double>> v2;
+    for (const auto& p : v) v2.push_back({p[0], p[1], p[2], p[3], p[4]});
+    auto r2 = parsePcdBytes(pcdBinary(two, v2, n, 1), "two.pcd");
+    ASSERT_TRUE(r2.ok()) << r2.error().describe();
+    EXPECT_FALSE(r2->scans[0].cloud.hasRgb());
+
+    // Packed rgba beside channels: the packed field is the colour.
+    const std::vector<SynthField> both{{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}, {"r", 'U', 1, 1},
+                                       {"g", 'U', 1, 1}, {"b", 'U', 1, 1}, {"rgba", 'U', 4, 1}};
+    std::vector<std::vector<double>> vb;
+    for (const auto& p : v) vb.push_back({p[0], p[1], p[2], 1, 2, 3, double(0xFF102030u)});
+    auto rb = parsePcdBytes(pcdBinary(both, vb, n, 1), "both.pcd");
+    ASSERT_TRUE(rb.ok()) << rb.error().describe();
+    EXPECT_EQ(rb->scans[0].cloud.rgb[5], (Rgb8{0x10, 0x20, 0x30}));
+}
+
 TEST(PcdSynthetic, Version06HeaderWithoutCountViewpointPoints) {
     const std::string bytes = "VERSION .6\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 2\r\nHEIGHT 1\r\nDATA ascii\r\n0 1 2\r\n3 4 5\r\n";
     auto r = parsePcdBytes(bytes, "old.pcd");

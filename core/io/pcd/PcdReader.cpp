@@ -50,17 +50,22 @@ Loader loaderFor(const PcdField& f) {
     }
 }
 
-enum Role { RX, RY, RZ, RI, RNX, RNY, RNZ, kScalarRoles };
+// RR, RG, RB are colour stored as three separate fields (x y z r g b), used only when there is
+// no packed rgb / rgba field.
+enum Role { RX, RY, RZ, RI, RNX, RNY, RNZ, RR, RG, RB, kScalarRoles };
 
 // Which header field plays which part; -1 when absent.
 struct FieldMap {
-    int field[kScalarRoles] = {-1, -1, -1, -1, -1, -1, -1};
+    int field[kScalarRoles] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
     int rgb = -1; // "rgb" or "rgba", 4 bytes, unpacked from its bits
+    double channelScale[3] = {1, 1, 1}; // separate channels: to 0..255
     bool normals() const { return field[RNX] >= 0 && field[RNY] >= 0 && field[RNZ] >= 0; }
+    bool channels() const { return field[RR] >= 0 && field[RG] >= 0 && field[RB] >= 0; }
 };
 
 Result<FieldMap> mapFields(const PcdHeader& h, const fs::path& file, const TaskContext& ctx) {
-    static constexpr std::string_view kNames[kScalarRoles] = {"x", "y", "z", "intensity", "normal_x", "normal_y", "normal_z"};
+    static constexpr std::string_view kNames[kScalarRoles] = {"x", "y", "z", "intensity", "normal_x", "normal_y", "normal_z", "r", "g", "b"};
+    static constexpr std::string_view kLongNames[3] = {"red", "green", "blue"};
     FieldMap m;
     auto usable = [&](int idx, std::string_view why) {
         if (idx < 0) return -1;
@@ -73,6 +78,8 @@ Result<FieldMap> mapFields(const PcdHeader& h, const fs::path& file, const TaskC
         return idx;
     };
     for (int r = 0; r < kScalarRoles; ++r) m.field[r] = usable(h.find(kNames[r]), "");
+    for (int r : {RR, RG, RB})
+        if (m.field[r] < 0) m.field[r] = usable(h.find(kLongNames[r - RR]), "");
     for (int r : {RX, RY, RZ})
         if (m.field[r] < 0)
             return fileError(ErrorCode::MalformedFile, kPcdReader, file, "line " + std::to_string(h.fieldsLine),
@@ -86,6 +93,15 @@ Result<FieldMap> mapFields(const PcdHeader& h, const fs::path& file, const TaskC
         rgb = -1;
     }
     m.rgb = rgb;
+    if (rgb >= 0 || !m.channels()) {
+        m.field[RR] = m.field[RG] = m.field[RB] = -1; // packed colour wins; a lone channel is not colour
+    } else {
+        for (int r : {RR, RG, RB}) {
+            const PcdField& f = h.fields[std::size_t(m.field[r])];
+            // 16-bit channels (as LAS-derived clouds carry) map 65535 to 255, like the PLY reader.
+            m.channelScale[r - RR] = f.type != 'F' && f.size == 2 ? 1.0 / 257.0 : 1.0;
+        }
+    }
     return m;
 }
 
@@ -98,7 +114,9 @@ std::uint32_t rgbBitsOf(const std::uint8_t* p) {
 // Turns decoded values into the cloud: origin offset, NaN policy, grid cells.
 class PointSink {
 public:
-    PointSink(const PcdHeader& h, const FieldMap& m, Cloud& cloud) : cloud_(cloud), hasI_(m.field[RI] >= 0), hasRgb_(m.rgb >= 0), hasN_(m.normals()) {
+    PointSink(const PcdHeader& h, const FieldMap& m, Cloud& cloud)
+        : cloud_(cloud), hasI_(m.field[RI] >= 0), hasRgb_(m.rgb >= 0 || m.channels()), channels_(m.channels()), hasN_(m.normals()) {
+        for (int k = 0; k < 3; ++k) channelScale_[k] = m.channelScale[k];
         if (h.height > 1) {
             cloud_.grid.rows = int(h.height);
             cloud_.grid.cols = int(h.width);
@@ -126,15 +144,24 @@ public:
         if (cloud_.isOrganised()) cloud_.grid.cellToPoint[cell] = std::int32_t(cloud_.positions.size());
         cloud_.positions.push_back(rel);
         if (hasI_) cloud_.intensity.push_back(float(v[RI]));
-        if (hasRgb_)
+        if (channels_)
+            cloud_.rgb.push_back({toByte(v[RR] * channelScale_[0]), toByte(v[RG] * channelScale_[1]), toByte(v[RB] * channelScale_[2])});
+        else if (hasRgb_)
             cloud_.rgb.push_back({std::uint8_t(rgbBits >> 16), std::uint8_t(rgbBits >> 8), std::uint8_t(rgbBits)});
         if (hasN_) cloud_.normals.emplace_back(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
     }
     std::size_t dropped() const { return dropped_; }
 
 private:
+    static std::uint8_t toByte(double v) {
+        if (!(v > 0)) return 0;
+        if (v >= 255) return 255;
+        return std::uint8_t(v + 0.5);
+    }
+
     Cloud& cloud_;
-    bool hasI_, hasRgb_, hasN_;
+    bool hasI_, hasRgb_, channels_, hasN_;
+    double channelScale_[3] = {1, 1, 1};
     bool originSet_ = false;
     std::size_t dropped_ = 0;
 };
