@@ -3,7 +3,7 @@
 // counts, broken XML, and deterministic truncation and mutation loops over the real small files.
 #include "core/io/E57IO.h"
 #include "test_io_common.h"
-#include "test_io_e57_synth.h"
+#include "tests/support/SynthE57.h"
 
 #include <gtest/gtest.h>
 
@@ -367,6 +367,30 @@ TEST(E57Robustness, DeterministicByteMutations) {
     EXPECT_EQ(mutations, 3000);
     EXPECT_GT(accepted, 0);     // some mutations hit padding or numbers and still read
     EXPECT_LT(accepted, 3000);  // and many are caught
+}
+
+} // namespace
+} // namespace scantag::testio
+
+namespace scantag::testio {
+namespace {
+
+// The page checksum (hardware instruction where the CPU has it) against the standard check value
+// and a bit-by-bit reference over every length and alignment up to 64 bytes.
+TEST(E57Crc, MatchesReferenceAtEveryLengthAndAlignment) {
+    EXPECT_EQ(io::e57::crc32c("123456789", 9), 0xE3069283u);
+    auto reference = [](const unsigned char* p, std::size_t n) {
+        std::uint32_t c = 0xFFFFFFFFu;
+        for (std::size_t i = 0; i < n; ++i) {
+            c ^= p[i];
+            for (int k = 0; k < 8; ++k) c = (c & 1) ? (c >> 1) ^ 0x82F63B78u : c >> 1;
+        }
+        return c ^ 0xFFFFFFFFu;
+    };
+    unsigned char buf[80];
+    for (std::size_t i = 0; i < sizeof buf; ++i) buf[i] = static_cast<unsigned char>(i * 37 + 11);
+    for (std::size_t offset = 0; offset < 8; ++offset)
+        for (std::size_t n = 0; n <= 64; ++n) ASSERT_EQ(io::e57::crc32c(buf + offset, n), reference(buf + offset, n)) << offset << " " << n;
 }
 
 } // namespace

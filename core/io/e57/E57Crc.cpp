@@ -30,9 +30,35 @@ const Tables& tables() {
     return instance;
 }
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// SSE 4.2 has CRC-32C as an instruction (8 bytes per cycle-ish, several times the tables); every
+// x86-64 CPU of the last decade has it, and the check below keeps the tables for those without.
+__attribute__((target("sse4.2"))) std::uint32_t crc32cHardware(const unsigned char* p, std::size_t size) {
+    std::uint64_t c = 0xFFFFFFFFu;
+    while (size >= 8) {
+        std::uint64_t w;
+        std::memcpy(&w, p, 8);
+        c = __builtin_ia32_crc32di(c, w);
+        p += 8;
+        size -= 8;
+    }
+    auto c32 = std::uint32_t(c);
+    while (size--) c32 = __builtin_ia32_crc32qi(c32, *p++);
+    return c32 ^ 0xFFFFFFFFu;
+}
+
+bool hasHardwareCrc() {
+    static const bool has = __builtin_cpu_supports("sse4.2");
+    return has;
+}
+#endif
+
 } // namespace
 
 std::uint32_t crc32c(const void* data, std::size_t size) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (hasHardwareCrc()) return crc32cHardware(static_cast<const unsigned char*>(data), size);
+#endif
     const auto& t = tables().t;
     const auto* p = static_cast<const unsigned char*>(data);
     std::uint32_t c = 0xFFFFFFFFu;
