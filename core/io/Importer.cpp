@@ -9,9 +9,21 @@ namespace scantag::io {
 namespace fs = std::filesystem;
 
 Result<ReadOutcome> Importer::read(const fs::path& file, const ParameterSet& params, const TaskContext& ctx) const {
-    auto bytes = detail::readWholeFile(file, info().name + " reader");
-    if (!bytes) return bytes.error();
-    return parse(bytes->view(), file, params, ctx);
+    auto mapped = detail::MappedFile::open(file, info().name + " reader");
+    if (!mapped) return mapped.error();
+    detail::MappedFile& m = mapped.value();
+    // Parsers report progress as the fraction of the bytes they have consumed (roughly; readers
+    // that jump about or run a second thread ahead only make the hint less useful). Pages well
+    // behind that point leave the resident set, so a load holds about the cloud, not cloud + file.
+    constexpr double kSlackBytes = double(std::size_t(2) << 20);
+    const double size = double(m.view().size());
+    TaskContext child{ctx.stop,
+                      [&ctx, &m, size](double f) {
+                          ctx.report(f);
+                          if (f * size > kSlackBytes) m.releaseBefore(std::size_t(f * size - kSlackBytes));
+                      },
+                      ctx.log};
+    return parse(m.view(), file, params, child);
 }
 
 FunctionImporter::FunctionImporter(FormatInfo info, ConfidenceFn confidence, ParseFn parse, ParameterSet params)

@@ -24,6 +24,34 @@ struct FileBytes {
 // NotFound when the path does not exist, IoError when it is a directory or the OS refuses the read.
 // `reader` names the caller, e.g. "PLY reader".
 Result<FileBytes> readWholeFile(const std::filesystem::path& file, std::string_view reader);
+
+// A file's bytes for one parse, mapped read-only where the OS allows (else read whole, as above).
+// Mapping instead of copying saves the copy and, above all, a fresh buffer the size of the file:
+// first-touching new memory is the dominant cost of loading in our VMs (docs/benchmarks.md).
+// releaseBefore() lets the parser's progress drop pages it has passed from the resident set; it
+// is only a hint (pages read again come back from the page cache), so correctness never depends
+// on it. Caveat of any mapping: a file truncated by another process while it is parsed raises
+// SIGBUS. Not copyable; movable.
+class MappedFile {
+public:
+    static Result<MappedFile> open(const std::filesystem::path& file, std::string_view reader);
+    MappedFile(MappedFile&& o) noexcept;
+    MappedFile& operator=(MappedFile&&) = delete;
+    MappedFile(const MappedFile&) = delete;
+    ~MappedFile();
+
+    std::string_view view() const { return {data_, size_}; }
+    // Hint: the parser is done with bytes [0, offset) for now.
+    void releaseBefore(std::size_t offset);
+
+private:
+    MappedFile() = default;
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+    bool mapped_ = false;
+    std::size_t released_ = 0;
+    FileBytes fallback_;
+};
 // The same checks without reading: NotFound (the message holds the full path), IoError.
 Status checkReadableFile(const std::filesystem::path& file, std::string_view reader);
 

@@ -93,6 +93,7 @@ public:
             c.outBase = total;
             total += c.capacity;
         }
+        cloud.reserve(total, L_.has(CI), L_.hasRgb(), L_.hasNormals());
         cloud.positions.resize(total);
         if (L_.has(CI)) cloud.intensity.resize(total);
         if (L_.hasRgb()) cloud.rgb.resize(total);

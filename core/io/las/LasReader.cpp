@@ -28,12 +28,18 @@ std::string formatRange(double lo, double hi) {
 }
 
 // The colour depth is a property of the writer, not of each point: a file is 8-bit only if no
-// channel anywhere exceeds 255 (OR-ing all values answers that without a branch per point).
+// channel anywhere exceeds 255 (OR-ing all values answers that without a branch per point). The
+// scan stops at the first block that proves 16-bit colour, which in practice is the first: reading
+// every record ahead of the decode would make the whole file resident at once.
 int colourShift(const char* base, std::size_t stride, std::size_t n, int rgbOffset) {
+    constexpr std::size_t kBlock = 4096;
     std::uint16_t any = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const char* p = base + i * stride + rgbOffset;
-        any |= std::uint16_t(loadLe<std::uint16_t>(p) | loadLe<std::uint16_t>(p + 2) | loadLe<std::uint16_t>(p + 4));
+    for (std::size_t begin = 0; begin < n && any <= 255; begin += kBlock) {
+        const std::size_t end = std::min(n, begin + kBlock);
+        for (std::size_t i = begin; i < end; ++i) {
+            const char* p = base + i * stride + rgbOffset;
+            any |= std::uint16_t(loadLe<std::uint16_t>(p) | loadLe<std::uint16_t>(p + 2) | loadLe<std::uint16_t>(p + 4));
+        }
     }
     return any > 255 ? 8 : 0;
 }
@@ -73,6 +79,7 @@ Status decodePoints(std::string_view bytes, const LasHeader& h, const fs::path& 
     cloud.origin = detail::chooseOrigin(Eigen::Vector3d(world(base, 0), world(base, 1), world(base, 2)));
     const Eigen::Vector3d shift = h.offset - cloud.origin;
 
+    cloud.reserve(n, true, rgbOffset >= 0, false);
     cloud.positions.resize(n);
     cloud.intensity.resize(n);
     if (rgbOffset >= 0) cloud.rgb.resize(n);
