@@ -25,3 +25,7 @@ add_subdirectory(app)
 if(SCANTAG_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+# Benchmarks (tests/bench) come with Google Benchmark's package; only their smoke runs are tests.
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

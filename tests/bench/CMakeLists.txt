@@ -1,0 +1,10 @@
+# scantag-bench-import: import throughput of our readers side by side with PCL, Open3D and the fread
+# floor (see docs/benchmarks.md). Built with the tests, never run by ctest at full size: the one
+# test below is a smoke run on 20k points, so the benchmark (and its peers' code) cannot rot.
+add_executable(scantag-bench-import ImportBench.cpp BenchFiles.cpp Measure.cpp PeerOpen3d.cpp PeerPcl.cpp)
+target_link_libraries(scantag-bench-import PRIVATE scantag::core pcl_io pcl_common)
+target_compile_options(scantag-bench-import PRIVATE -Wall -Wextra)
+
+add_test(NAME bench_import_smoke
+  COMMAND scantag-bench-import --points 20000 --runs 1 --dir ${SCANTAG_TEST_TMP}/bench)
+set_tests_properties(bench_import_smoke PROPERTIES LABELS core TIMEOUT 300)
