@@ -4,6 +4,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+# Registration (h-reg): network adjustment, kd-trees, threads for ICP, report image. Before the fuzz
+# return because scantag_core links them privately in every build.
+find_package(Ceres 2 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 if(SCANTAG_FUZZ)
   return() # core and the fuzz targets need nothing more
 endif()
@@ -25,8 +31,6 @@ foreach(t pcl_common pcl_io pcl_2d pcl_filters pcl_features pcl_segmentation pcl
     endif()
   endif()
 endforeach()
-
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 if(SCANTAG_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)

@@ -107,8 +107,22 @@ list(APPEND core_io_sources
   io/e57/E57Reader.cpp
 )
 
+# --- registration (h-reg): snapping, proposals, QA, network adjustment, ICP, report ---
+set(core_registration_sources
+  registration/detail/PointSearch.cpp
+  registration/detail/SphereModel.cpp
+  registration/TargetFit.cpp
+  registration/SphereProposals.cpp
+  registration/TargetQa.cpp
+  registration/NetworkAdjustment.cpp
+  registration/Icp.cpp
+  registration/Registration.cpp
+  registration/RegistrationReport.cpp
+)
+
 add_library(scantag_core STATIC
-  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources})
+  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources}
+  ${core_registration_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)
@@ -116,4 +130,6 @@ target_compile_options(scantag_core PRIVATE -Wall -Wextra)
 target_link_libraries(scantag_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
+# Registration's private dependencies; none of them appears in a public header.
+target_link_libraries(scantag_core PRIVATE Ceres::ceres nanoflann::nanoflann TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs)
 set_target_properties(scantag_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,8 @@
 #pragma once
 // scantag-cli subcommands. Each returns the process exit code: 0 success, 1 failure (one line on
 // stderr naming the file and the problem). Usage errors (exit 2) are CLI11's business in main.cpp.
+#include "core/registration/Registration.h"
+
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -13,6 +15,27 @@ class App;
 
 namespace scantag::cli {
 
+// Registration flags shared by `register` and `run` (RegisterCommand.cpp).
+struct RegistrationFlags {
+    bool icp = false, noSnap = false, noAdjust = false, excludeFlagged = false;
+    std::optional<double> targetRadiusM;
+    std::vector<std::string> exclude, params;
+    std::optional<std::string> reportDir;
+};
+void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& flags);
+// Reads the picks, registers, prints warnings to stderr, writes the report when asked.
+Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans, const std::string& picksFile,
+                                                         const RegistrationFlags& flags, const TaskContext& ctx);
+
+struct RegisterOptions {
+    std::vector<std::string> scans;
+    std::optional<std::string> picks;
+    std::optional<std::string> out; // poses.json
+    bool propose = false;
+    RegistrationFlags flags;
+};
+int runRegister(const RegisterOptions& options);
+
 int runInfo(const std::vector<std::string>& files);
 
 struct RunOptions {
@@ -21,6 +44,7 @@ struct RunOptions {
     std::optional<std::string> tags;
     std::optional<std::string> project;
     std::string outDir;
+    RegistrationFlags registration;
 };
 int runPipeline(const RunOptions& options);
 

@@ -2,7 +2,8 @@
 
 #include "plugins/sdk/PluginHost.h"
 #include "core/model/Model.h"
-#include "core/registration/PickRegistration.h"
+#include "core/registration/Registration.h"
+#include "core/registration/RegistrationReport.h"
 #include "core/rfid/TagTableCsv.h"
 
 #include <fstream>
@@ -57,18 +58,11 @@ int runPipeline(const RunOptions& opt) {
 
     // Register (from picks, when given).
     if (opt.picks) {
-        auto picks = registration::readPicksCsv(*opt.picks);
-        if (!picks) { printError(picks.error().describe()); return 1; }
-        std::vector<std::string> scanNames;
-        for (const auto& s : scans) scanNames.push_back(s.name);
-        auto reg = registration::registerFromPicks(scanNames, *picks, ctx);
+        auto reg = runRegistration(scans, *opt.picks, opt.registration, ctx);
         if (!reg) { printError(reg.error().describe()); return 1; }
-        for (const auto& why : reg->unregisteredReasons) std::cerr << why << '\n';
         for (std::size_t i = 0; i < scans.size(); ++i)
-            if (reg->worldFromScan[i]) model.scans[i].worldFromScan = *reg->worldFromScan[i];
-        model::RegistrationSummary summary{reg->rmsM, {}};
-        for (const auto& t : reg->targets) summary.targets.push_back({t.id, t.residualM, false});
-        model.registration = summary;
+            if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
+        model.registration = registration::toModelSummary(*reg);
     }
 
     if (opt.tags) {

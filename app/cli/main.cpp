@@ -22,6 +22,15 @@ int main(int argc, char** argv) {
     runCmd->add_option("--tags", run.tags, "RFID tag table CSV (canonical header)");
     runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
+    scantag::cli::addRegistrationFlags(*runCmd, run.registration);
+
+    scantag::cli::RegisterOptions reg;
+    auto* regCmd = app.add_subcommand("register", "Register scans from target picks; write poses.json (and a report)");
+    regCmd->add_option("scans", reg.scans, "Scan files; the first is the reference (UCS)")->required();
+    regCmd->add_option("--picks", reg.picks, "Picks CSV: scan,target,x,y,z | scan,target,row,col | target,scan,x_m,y_m,z_m");
+    regCmd->add_option("--out", reg.out, "poses.json to write (schema scantag.poses/1)");
+    regCmd->add_flag("--propose", reg.propose, "Print RANSAC sphere candidates per scan (proposal,scan,x,y,z,score,support)");
+    scantag::cli::addRegistrationFlags(*regCmd, reg.flags);
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc
 
@@ -41,6 +50,7 @@ int main(int argc, char** argv) {
     try {
         if (*info) return scantag::cli::runInfo(infoFiles);
         if (*runCmd) return scantag::cli::runPipeline(run);
+        if (*regCmd) return scantag::cli::runRegister(reg);
         if (scantag::cli::tagsChosen(*tagsCmd)) return scantag::cli::runTags(*tagsCmd);
     } catch (const std::bad_alloc&) {
         scantag::cli::printError("scantag-cli: out of memory");

@@ -28,6 +28,21 @@ std::string toJson(const Model& model) {
         for (const auto& t : model.registration->targets)
             targets.push_back({{"id", t.id}, {"residual_m", t.residualM}, {"rejected", t.rejected}});
         j["registration"] = {{"rms_m", model.registration->rmsM}, {"targets", targets}};
+        if (!model.registration->method.empty()) j["registration"]["method"] = model.registration->method;
+        if (!model.registration->scans.empty()) {
+            json per = json::array();
+            for (const auto& s : model.registration->scans) {
+                json e = {{"name", s.name}, {"registered", s.registered}};
+                if (s.sigmaTranslationM) e["sigma_translation_m"] = *s.sigmaTranslationM;
+                if (s.sigmaRotationDeg) e["sigma_rotation_deg"] = *s.sigmaRotationDeg;
+                if (s.icp)
+                    e["icp"] = {{"fitness", s.icp->fitness}, {"inlier_rmse_m", s.icp->inlierRmseM}, {"shift_m", s.icp->shiftM},
+                                {"rotation_deg", s.icp->rotationDeg}, {"iterations", s.icp->iterations}};
+                if (!s.note.empty()) e["note"] = s.note;
+                per.push_back(std::move(e));
+            }
+            j["registration"]["scans"] = per;
+        }
     }
     return j.dump(1) + "\n";
 }
@@ -102,6 +117,32 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
                 if (t.contains("residual_m") && t["residual_m"].is_number()) tr.residualM = t["residual_m"].get<double>();
                 if (t.contains("rejected") && t["rejected"].is_boolean()) tr.rejected = t["rejected"].get<bool>();
                 reg.targets.push_back(tr);
+            }
+        if (r.contains("method") && r["method"].is_string()) reg.method = r["method"].get<std::string>();
+        if (r.contains("scans") && r["scans"].is_array())
+            for (const json& e : r["scans"]) {
+                if (!e.is_object() || !e.contains("name") || !e["name"].is_string()) return bad("registration scan without name");
+                ScanRegistration sr;
+                sr.name = e["name"].get<std::string>();
+                auto number = [&](const json& o, const char* k) -> std::optional<double> {
+                    if (o.contains(k) && o[k].is_number()) return o[k].get<double>();
+                    return std::nullopt;
+                };
+                if (e.contains("registered") && e["registered"].is_boolean()) sr.registered = e["registered"].get<bool>();
+                sr.sigmaTranslationM = number(e, "sigma_translation_m");
+                sr.sigmaRotationDeg = number(e, "sigma_rotation_deg");
+                if (e.contains("icp") && e["icp"].is_object()) {
+                    const json& i = e["icp"];
+                    ScanRegistration::Icp icp;
+                    icp.fitness = number(i, "fitness").value_or(0);
+                    icp.inlierRmseM = number(i, "inlier_rmse_m").value_or(0);
+                    icp.shiftM = number(i, "shift_m").value_or(0);
+                    icp.rotationDeg = number(i, "rotation_deg").value_or(0);
+                    icp.iterations = int(number(i, "iterations").value_or(0));
+                    sr.icp = icp;
+                }
+                if (e.contains("note") && e["note"].is_string()) sr.note = e["note"].get<std::string>();
+                reg.scans.push_back(std::move(sr));
             }
         model.registration = reg;
     }

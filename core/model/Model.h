@@ -26,9 +26,25 @@ struct TargetResidual {
     bool rejected = false;
 };
 
+// Per-scan registration quality (absent fields: not computed, e.g. no network adjustment or no ICP).
+struct ScanRegistration {
+    std::string name;
+    bool registered = false;
+    std::optional<double> sigmaTranslationM;  // 1-sigma of the scanner position (norm over axes)
+    std::optional<double> sigmaRotationDeg;   // 1-sigma of the rotation (norm over axes)
+    struct Icp {
+        double fitness = 0, inlierRmseM = 0, shiftM = 0, rotationDeg = 0;
+        int iterations = 0;
+    };
+    std::optional<Icp> icp;
+    std::string note;                         // why not registered, or the ICP warning
+};
+
 struct RegistrationSummary {
     double rmsM = 0;
     std::vector<TargetResidual> targets;
+    std::string method;                       // "greedy" or "network"; empty in older files
+    std::vector<ScanRegistration> scans;      // empty in older files
 };
 
 struct Model {

@@ -160,8 +160,10 @@ TEST(CliWithSimulator, InfoCountsAndRunRegistersTheRoom) {
     }
 
     const auto out = dir / "out";
+    // 1-degree scans put only a handful of points on a sphere, too few to snap: the picks are used as
+    // given (they are the simulator's centres); snapping is tested in test_cli_register.
     auto r = runProcess(kCli, {"run", (dir / "scan_00.ply").string(), (dir / "scan_01.ply").string(), "--picks",
-                               (dir / "picks.csv").string(), "--tags", (dir / "tags.csv").string(), "--out", out.string()});
+                               (dir / "picks.csv").string(), "--tags", (dir / "tags.csv").string(), "--no-snap", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out / "model.json");
     auto j = nlohmann::json::parse(in);

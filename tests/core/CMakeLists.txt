@@ -54,3 +54,8 @@ scantag_add_test(NAME test_core_io_rigs LABEL core
   SOURCES test_rig_math.cpp test_rig_readers.cpp test_rig_sim.cpp
   LIBS scantag::core)
 add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary
+
+# --- registration (h-reg): snapping, proposals, network adjustment, QA, ICP on simulated rooms ---
+scantag_add_test(NAME test_core_registration LABEL core
+  SOURCES test_registration_targets.cpp test_registration_network.cpp test_registration_icp.cpp
+  LIBS scantag::core)

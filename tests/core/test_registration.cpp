@@ -107,3 +107,26 @@ TEST(Picks, CsvParsingReportsLineNumbers) {
     EXPECT_FALSE(parsePicksCsv("", "p.csv").ok());
     EXPECT_FALSE(parsePicksCsv("target,scan,x_m,y_m,z_m\nT1,s,1,2,3\nT1,s,1,2,3\n", "p.csv").ok());
 }
+
+TEST(Picks, AcceptsTheOperatorAndGridCellForms) {
+    auto p = parsePicksCsv("scan,target,x,y,z\n0,T1,1.5,-2,0.25\nscan_01,T2,1,2,3\n", "ops.csv");
+    ASSERT_TRUE(p.ok()) << p.error().message;
+    ASSERT_EQ(p->size(), 2u);
+    EXPECT_EQ((*p)[0].scan, "0");
+    EXPECT_EQ((*p)[0].target, "T1");
+    EXPECT_EQ((*p)[0].local, Eigen::Vector3d(1.5, -2, 0.25));
+    EXPECT_FALSE((*p)[0].isCell());
+    auto c = parsePicksCsv("scan,target,row,col\n1,T3,412,1033\n", "cells.csv");
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_TRUE((*c)[0].isCell());
+    EXPECT_EQ((*c)[0].row, 412);
+    EXPECT_EQ((*c)[0].col, 1033);
+    auto bad = parsePicksCsv("scan,target,row,col\n1,T3,-4,10\n", "cells.csv");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("cells.csv: line 2"), std::string::npos) << bad.error().message;
+    bad = parsePicksCsv("scan,target,row,col\n1,T3,4.5,10\n", "cells.csv");
+    EXPECT_FALSE(bad.ok());
+    bad = parsePicksCsv("scan,target,row\n", "x.csv");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("scan,target,row,col"), std::string::npos);
+}

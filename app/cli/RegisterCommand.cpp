@@ -1,0 +1,133 @@
+// `scantag-cli register` and the registration stage of `run`: the flags both share, turned into
+// RegistrationOptions through the parameter sets, and the run itself (core/registration).
+#include "Commands.h"
+
+#include "core/registration/RegistrationReport.h"
+#include "core/registration/SphereProposals.h"
+#include "plugins/sdk/PluginHost.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace scantag::cli {
+
+void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
+    cmd.add_flag("--icp", f.icp, "Refine every scan by point-to-plane ICP after the target solution");
+    cmd.add_option("--target-radius", f.targetRadiusM, "Sphere target radius in metres (default 0.0725)")
+        ->check(CLI::Range(0.005, 1.0));
+    cmd.add_flag("--no-snap", f.noSnap, "Use the picked points as centres (no sphere fit)");
+    cmd.add_flag("--no-adjust", f.noAdjust, "Greedy pairwise chaining only (no network adjustment)");
+    cmd.add_option("--exclude", f.exclude, "Leave a target out: T3 (every scan) or T3@scan_01 (one observation)");
+    cmd.add_flag("--exclude-flagged", f.excludeFlagged, "Leave out the observations flagged by leave-one-out and solve again");
+    cmd.add_option("--param", f.params,
+                   "SET.NAME=VALUE for the sets target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md)");
+    cmd.add_option("--report", f.reportDir, "Write report.html, topview.png, picks.csv, residuals.csv here");
+}
+
+Result<registration::RegistrationOptions> registrationOptions(const RegistrationFlags& f) {
+    std::map<std::string, ParameterSet> sets;
+    for (auto s : {registration::targetFitParameters(), registration::adjustParameters(), registration::qaParameters(),
+                   registration::icpParameters()})
+        sets.emplace(s.name(), s);
+    if (f.targetRadiusM)
+        if (auto st = sets["target_fit"].set("target_radius_m", *f.targetRadiusM); !st) return st.error();
+    for (const auto& a : f.params) {
+        const auto dot = a.find('.');
+        if (dot == std::string::npos || !sets.count(a.substr(0, dot)))
+            return makeError(ErrorCode::InvalidArgument, "scantag-cli: --param " + a +
+                                                             ": expected SET.NAME=VALUE with SET one of target_fit, "
+                                                             "network_adjustment, target_qa, icp");
+        if (auto st = sets[a.substr(0, dot)].assign(a.substr(dot + 1)); !st) return st.error();
+    }
+    registration::RegistrationOptions o;
+    o.snap = !f.noSnap;
+    o.sphere = registration::sphereFitOptionsFrom(sets["target_fit"]);
+    o.adjust = !f.noAdjust;
+    o.adjustment = registration::adjustOptionsFrom(sets["network_adjustment"]);
+    o.qa = registration::qaOptionsFrom(sets["target_qa"]);
+    o.excludeFlagged = f.excludeFlagged;
+    o.exclude = std::set<std::string>(f.exclude.begin(), f.exclude.end());
+    o.icp = f.icp;
+    o.icpOptions = registration::icpOptionsFrom(sets["icp"]);
+    o.icpWarnSigmaFactor = sets["icp"].getDouble("warn_sigma_factor");
+    return o;
+}
+
+Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans, const std::string& picksFile,
+                                                         const RegistrationFlags& f, const TaskContext& ctx) {
+    auto picks = registration::readPicksCsv(picksFile);
+    if (!picks) return picks.error();
+    auto opt = registrationOptions(f);
+    if (!opt) return opt.error();
+    auto res = registration::registerScans(scans, *picks, *opt, ctx);
+    if (!res) return res.error();
+    for (const auto& w : res->warnings) std::cerr << w << '\n';
+    for (const auto& s : res->scans)
+        if (!s.registered && !s.reason.empty()) std::cerr << s.reason << '\n';
+    if (f.reportDir)
+        if (auto st = registration::writeRegistrationReport(*f.reportDir, scans, *res, ctx); !st) return st.error();
+    return res;
+}
+
+Result<std::vector<Scan>> importScans(const std::vector<std::string>& files, const std::string& command, const TaskContext& ctx) {
+    std::vector<Scan> scans;
+    std::set<std::string> names;
+    for (const auto& f : files) {
+        auto read = plugins::applicationImporters().readFile(f, ctx);
+        if (!read) return read.error();
+        for (auto& s : read->scans) {
+            if (!names.insert(s.name).second)
+                return makeError(ErrorCode::InvalidArgument,
+                                 "scantag-cli " + command + ": " + f + ": scan name '" + s.name + "' is already used by another input");
+            scans.push_back(std::move(s));
+        }
+    }
+    if (scans.empty()) return makeError(ErrorCode::InvalidArgument, "scantag-cli " + command + ": the inputs hold no scans");
+    return scans;
+}
+
+int runRegister(const RegisterOptions& opt) {
+    TaskContext ctx;
+    ctx.log = [](LogLevel level, std::string_view msg) {
+        if (level >= LogLevel::Warning) std::cerr << msg << '\n';
+    };
+    auto scans = importScans(opt.scans, "register", ctx);
+    if (!scans) { printError(scans.error().describe()); return 1; }
+    if (opt.propose) {
+        // Candidates only: printed for the operator, never used as picks.
+        for (const auto& s : *scans) {
+            auto props = registration::proposeSphereTargets(s, {}, ctx);
+            if (!props) { printError(props.error().describe()); return 1; }
+            for (const auto& p : *props)
+                std::cout << "proposal," << s.name << ',' << p.centre.x() << ',' << p.centre.y() << ',' << p.centre.z() << ','
+                          << p.score << ',' << p.support << '\n';
+        }
+        if (!opt.picks) return 0;
+    }
+    if (!opt.picks) { printError("scantag-cli register: --picks is required unless --propose is given"); return 1; }
+    auto res = runRegistration(*scans, *opt.picks, opt.flags, ctx);
+    if (!res) { printError(res.error().describe()); return 1; }
+    if (opt.out)
+        if (auto st = registration::writeTextFile(*opt.out, registration::posesJson(*res), "scantag-cli register"); !st) {
+            printError(st.error().describe());
+            return 1;
+        }
+    std::size_t registered = 0;
+    for (const auto& s : res->scans) registered += s.registered;
+    std::cout << "registered " << registered << " of " << res->scans.size() << " scans, target rms " << res->rmsM * 1000
+              << " mm" << (res->adjusted ? " (network adjustment)" : " (greedy)") << '\n';
+    if (registered < res->scans.size()) {
+        for (const auto& s : res->scans)
+            if (!s.registered) {
+                printError("scantag-cli register: " + s.name + " not registered: " + s.reason);
+                break;
+            }
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace scantag::cli

@@ -1,0 +1,59 @@
+#pragma once
+// Target snapping: turns an operator's click (or a rough pick) into a fiducial centre by fitting the
+// target locally in the scan's own frame.
+//  - Spheres of known radius: a known-radius RANSAC seed on the points within
+//    neighbourhoodFactor * radius of the click, refined by Gauss-Newton with Tukey weights.
+//  - Planar disc targets (a bright disc on a dark plate): robust plane fit, Otsu split of the
+//    intensities, circle fit to the bright/dark edge in the plane.
+// A fit that is clearly wrong is refused with the reason (ErrorCode::Degenerate): too few points,
+// RMS too high, the centre on the scanner's side of the surface, or a centre far from the click.
+// All functions are reentrant; the cloud is only read. Units: metres.
+#include "core/base/Result.h"
+#include "core/geometry/Cloud.h"
+#include "core/params/ParameterSet.h"
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace scantag::registration {
+
+struct SphereFitOptions {
+    double radiusM = 0.0725;           // known target radius
+    double neighbourhoodFactor = 2.0;  // points within factor * radius of the click are used
+    int minPoints = 25;                // fewer inliers: refused
+    double maxRmsM = 0.006;            // larger inlier RMS: refused
+    double tukeyM = 0.010;             // residual cut-off of the robust refinement
+    int maxIterations = 30;
+};
+
+struct DiscFitOptions {
+    double discRadiusM = 0.06;         // radius of the bright disc
+    double neighbourhoodM = 0.15;      // points within this distance of the click are used
+    int minPoints = 60;
+    double maxPlaneRmsM = 0.006;       // plane fit RMS above this: refused
+    double radiusToleranceM = 0.015;   // fitted edge radius farther than this from discRadiusM: refused
+};
+
+struct TargetFit {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(); // scan-local frame
+    double rmsM = 0;                                  // sphere: radial residual RMS; disc: edge-circle RMS
+    std::size_t pointsUsed = 0;                       // inliers of the final fit
+    double shiftM = 0;                                // distance from the click to the centre
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero(); // disc only: plate normal towards the scanner
+};
+
+// scannerOrigin: the sensor position in the scan frame (the fit must face it). subject names the
+// pick in messages, e.g. "target T3 in scan_01".
+Result<TargetFit> fitSphereTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
+                                  const SphereFitOptions& options, const std::string& subject);
+// Needs intensity on the cloud (InvalidArgument otherwise).
+Result<TargetFit> fitDiscTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
+                                const DiscFitOptions& options, const std::string& subject);
+
+// Parameter set "target_fit" (names in snake_case with units) and its conversion.
+ParameterSet targetFitParameters();
+SphereFitOptions sphereFitOptionsFrom(const ParameterSet& params);
+DiscFitOptions discFitOptionsFrom(const ParameterSet& params);
+
+} // namespace scantag::registration

@@ -1,0 +1,217 @@
+// Network adjustment against greedy chaining, pose uncertainty, leave-one-out flags, degenerate input.
+#include "test_registration_common.h"
+
+#include "core/registration/NetworkAdjustment.h"
+#include "core/registration/PickRegistration.h"
+#include "core/registration/Registration.h"
+#include "core/registration/TargetQa.h"
+
+using namespace scantag;
+using namespace scantag::registration;
+using namespace scantag::registration::testing;
+
+namespace {
+
+sim::SceneSpec sceneWith(std::uint64_t seed, int scanners, int targets) {
+    sim::SceneOptions o;
+    o.seed = seed;
+    o.scannerCount = scanners;
+    o.targetCount = targets;
+    auto s = sim::makeScene(o);
+    if (!s) throw std::runtime_error(s.error().describe());
+    return std::move(s).value();
+}
+
+// Every visible target in every scan, true local centre plus Gaussian noise sigmaM per axis.
+std::vector<Observation> noisyObservations(const sim::SceneSpec& scene, double sigmaM, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(0, sigmaM);
+    std::vector<Observation> out;
+    for (std::size_t t = 0; t < scene.targets.size(); ++t)
+        for (std::size_t k = 0; k < scene.scanners.size(); ++k)
+            if (sim::targetVisible(scene, t, k))
+                out.push_back({k, scene.targets[t].id, trueLocalCentre(scene, t, k) + Eigen::Vector3d(n(rng), n(rng), n(rng)), false});
+    return out;
+}
+
+std::vector<Pick> asPicks(const sim::SceneSpec& scene, const std::vector<Observation>& obs) {
+    std::vector<Pick> p;
+    for (const auto& o : obs) p.push_back({o.target, scene.scanners[o.scan].name, o.local});
+    return p;
+}
+
+std::vector<std::string> names(const sim::SceneSpec& scene) {
+    std::vector<std::string> n;
+    for (const auto& s : scene.scanners) n.push_back(s.name);
+    return n;
+}
+
+} // namespace
+
+// A chain of 4 set-ups along a 14 m hall: each sees only the targets near it, so greedy chaining
+// carries every pose's error into the next; the adjustment uses every overlap at once.
+TEST(NetworkAdjustment, ClosesOnTheTruthBetterThanGreedyChaining) {
+    std::vector<Eigen::Vector3d> targets;
+    for (int i = 0; i < 10; ++i) targets.emplace_back(-1.0 + 1.5 * i, (i % 2 ? 2.2 : -2.4) + 0.1 * (i % 3), 0.3 + 0.35 * (i % 4));
+    std::vector<Eigen::Isometry3d> truth;
+    for (int k = 0; k < 4; ++k) {
+        Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+        p.linear() = Eigen::AngleAxisd(0.4 * k + 0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        p.translation() = Eigen::Vector3d(3.5 * k, 0.3 * (k % 2), 1.0);
+        truth.push_back(p);
+    }
+    const Eigen::Isometry3d ref = truth[0].inverse(); // the registration's world is scan 0
+    double greedySq = 0, adjustedSq = 0, greedyRotSq = 0, adjustedRotSq = 0;
+    int n = 0;
+    for (std::uint64_t draw = 0; draw < 40; ++draw) {
+        std::mt19937_64 rng(500 + draw);
+        std::normal_distribution<double> noise(0, 0.002);
+        std::vector<Observation> obs;
+        for (std::size_t k = 0; k < 4; ++k)
+            for (std::size_t t = 0; t < targets.size(); ++t)
+                if (std::abs(targets[t].x() - truth[k].translation().x()) < 4.6)
+                    obs.push_back({k, "T" + std::to_string(t), truth[k].inverse() * targets[t] +
+                                                                   Eigen::Vector3d(noise(rng), noise(rng), noise(rng)), false});
+        std::vector<Pick> picks;
+        for (const auto& o : obs) picks.push_back({o.target, "s" + std::to_string(o.scan), o.local});
+        auto greedy = registerFromPicks({"s0", "s1", "s2", "s3"}, picks);
+        ASSERT_TRUE(greedy.ok()) << greedy.error().message;
+        std::vector<Eigen::Isometry3d> init;
+        for (const auto& p : greedy->worldFromScan) {
+            ASSERT_TRUE(p.has_value());
+            init.push_back(*p);
+        }
+        auto adj = adjustNetwork(obs, init, {});
+        ASSERT_TRUE(adj.ok()) << adj.error().message;
+        for (std::size_t k = 1; k < 4; ++k) {
+            const Eigen::Isometry3d t = ref * truth[k];
+            greedySq += (init[k].translation() - t.translation()).squaredNorm();
+            adjustedSq += (adj->worldFromScan[k].translation() - t.translation()).squaredNorm();
+            greedyRotSq += std::pow(angleRad(init[k], t), 2);
+            adjustedRotSq += std::pow(angleRad(adj->worldFromScan[k], t), 2);
+            ++n;
+        }
+    }
+    const double g = std::sqrt(greedySq / n), a = std::sqrt(adjustedSq / n);
+    const double gr = std::sqrt(greedyRotSq / n), ar = std::sqrt(adjustedRotSq / n);
+    std::cout << "chain of 4, 2 mm pick noise, pose error RMS over " << n << " scans: greedy " << g * 1000 << " mm / "
+              << deg(gr) * 1000 << " mdeg, adjusted " << a * 1000 << " mm / " << deg(ar) * 1000 << " mdeg\n";
+    EXPECT_LT(a, 0.85 * g);
+    EXPECT_LT(ar, 0.9 * gr);
+}
+
+// The simulated rooms (every scanner sees T1-T4): the adjustment meets the accuracy goal at the
+// snapping's centre accuracy (1 mm per axis), and its sigmas describe the real errors.
+TEST(NetworkAdjustment, SigmasMatchTheErrorsOnSimulatedRooms) {
+    double normSq = 0, worstT = 0, worstR = 0;
+    int nNorm = 0;
+    for (std::uint64_t room = 1; room <= 4; ++room) {
+        const auto scene = sceneWith(100 + room, 4, 5);
+        for (std::uint64_t draw = 0; draw < 10; ++draw) {
+            const auto obs = noisyObservations(scene, 0.001, room * 1000 + draw);
+            auto greedy = registerFromPicks(names(scene), asPicks(scene, obs));
+            ASSERT_TRUE(greedy.ok()) << greedy.error().message;
+            std::vector<Eigen::Isometry3d> init;
+            for (const auto& p : greedy->worldFromScan) init.push_back(p.value_or(Eigen::Isometry3d::Identity()));
+            auto adj = adjustNetwork(obs, init, {});
+            ASSERT_TRUE(adj.ok()) << adj.error().message;
+            EXPECT_GT(adj->degreesOfFreedom, 0);
+            EXPECT_TRUE(adj->sigma[0].known);
+            EXPECT_EQ(adj->sigma[0].translationNormM(), 0.0);
+            for (std::size_t k = 1; k < 4; ++k) {
+                const auto truth = truePose(scene, k);
+                ASSERT_TRUE(adj->sigma[k].known);
+                const Eigen::Vector3d e = adj->worldFromScan[k].translation() - truth.translation();
+                worstT = std::max(worstT, e.norm());
+                worstR = std::max(worstR, deg(angleRad(adj->worldFromScan[k], truth)));
+                for (int a = 0; a < 3; ++a) normSq += std::pow(e[a] / adj->sigma[k].translationM[a], 2);
+                nNorm += 3;
+            }
+        }
+    }
+    const double chi = normSq / nNorm;
+    std::cout << "simulated rooms, 1 mm pick noise: worst pose error " << worstT * 1000 << " mm / " << worstR * 1000
+              << " mdeg; mean squared normalised error " << chi << "\n";
+    EXPECT_LT(worstT, 0.005);
+    EXPECT_LT(worstR, 0.05);
+    // Near 1 when the sigmas are right; a-posteriori scaling from few observations is noisy.
+    EXPECT_GT(chi, 0.4);
+    EXPECT_LT(chi, 2.5);
+}
+
+TEST(NetworkAdjustment, RefusesAReferenceWithoutObservations) {
+    std::vector<Observation> obs = {{1, "T1", {0, 0, 0}, false}, {1, "T2", {1, 0, 0}, false}};
+    auto r = adjustNetwork(obs, {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}, {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("scan 0"), std::string::npos);
+    obs[0].scan = 7;
+    EXPECT_EQ(adjustNetwork(obs, {Eigen::Isometry3d::Identity()}, {}).error().code, ErrorCode::InvalidArgument);
+}
+
+TEST(TargetQa, ASwappedPairIsFlaggedByName) {
+    const auto scene = sceneWith(104, 4, 5);
+    auto obs = noisyObservations(scene, 0.001, 77);
+    // Swap T1 and T2 in scan_02.
+    std::size_t i1 = obs.size(), i2 = obs.size();
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        if (obs[i].scan != 2) continue;
+        if (obs[i].target == "T1") i1 = i;
+        if (obs[i].target == "T2") i2 = i;
+    }
+    ASSERT_LT(i1, obs.size());
+    ASSERT_LT(i2, obs.size());
+    std::swap(obs[i1].target, obs[i2].target);
+    const auto picks = asPicks(scene, obs);
+    std::vector<Scan> scans(scene.scanners.size());
+    for (std::size_t k = 0; k < scans.size(); ++k) scans[k].name = scene.scanners[k].name;
+    RegistrationOptions o;
+    o.snap = false; // no clouds here: the picks are centres
+    auto r = registerScans(scans, picks, o);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    std::set<std::string> flagged;
+    for (const auto& row : r->residuals)
+        if (row.flagged) flagged.insert(row.target + "@" + scans[row.scan].name);
+    EXPECT_EQ(flagged, (std::set<std::string>{"T1@scan_02", "T2@scan_02"}));
+    bool named = false;
+    for (const auto& w : r->warnings) named = named || w.find("target T1 in scan_02") != std::string::npos;
+    EXPECT_TRUE(named);
+
+    // Excluding the flagged observations brings the poses back within the accuracy goal.
+    o.excludeFlagged = true;
+    auto fixed = registerScans(scans, picks, o);
+    ASSERT_TRUE(fixed.ok());
+    for (std::size_t k = 1; k < scans.size(); ++k) {
+        EXPECT_LT((fixed->scans[k].worldFromScan.translation() - truePose(scene, k).translation()).norm(), 0.005) << k;
+        EXPECT_LT(deg(angleRad(fixed->scans[k].worldFromScan, truePose(scene, k))), 0.05) << k;
+    }
+    std::size_t rejected = 0;
+    for (const auto& t : fixed->targets) rejected += t.rejected;
+    EXPECT_EQ(rejected, 2u);
+    // Clean picks: nothing flagged.
+    auto clean = registerScans(scans, asPicks(scene, noisyObservations(scene, 0.001, 78)), RegistrationOptions{.snap = false});
+    ASSERT_TRUE(clean.ok());
+    for (const auto& row : clean->residuals) EXPECT_FALSE(row.flagged) << row.target << " in " << row.scan;
+}
+
+TEST(Registration, CollinearPicksGiveAnErrorNotAPose) {
+    std::vector<Scan> scans(2);
+    scans[0].name = "a";
+    scans[1].name = "b";
+    std::vector<Pick> picks;
+    for (int i = 0; i < 4; ++i) {
+        const Eigen::Vector3d p(i * 1.0, 0.5 * i, 0.2 * i);
+        picks.push_back({"T" + std::to_string(i), "a", p});
+        picks.push_back({"T" + std::to_string(i), "1", p + Eigen::Vector3d(0.3, 0, 0)}); // scan by index
+    }
+    RegistrationOptions o;
+    o.snap = false;
+    auto r = registerScans(scans, picks, o);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_FALSE(r->scans[1].registered);
+    EXPECT_NE(r->scans[1].reason.find("collinear"), std::string::npos) << r->scans[1].reason;
+    // An unknown scan name is an input error naming it.
+    picks.push_back({"T9", "nosuch", {0, 0, 0}});
+    auto bad = registerScans(scans, picks, o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("'nosuch'"), std::string::npos);
+}
