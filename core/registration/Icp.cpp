@@ -69,7 +69,7 @@ Result<IcpResult> icpPointToPlane(const IcpCloud& source, const Eigen::Isometry3
                     const Eigen::Vector3f q = rf * source.points[i] + tf;
                     std::uint32_t j;
                     float d2;
-                    if (!index.nearest(q, j, d2) || d2 > maxD2) continue;
+                    if (!index.nearestWithin(q, maxD2, j, d2)) continue;
                     const Eigen::Vector3f& n = (*normals)[j];
                     if (n.isZero()) continue;
                     ++acc.pairs;

@@ -34,7 +34,10 @@ TEST(Icp, ConvergesOnTheTruePoseFromAPerturbedStart) {
     EXPECT_LT(rErr, 0.03);
     EXPECT_GT(res->fitness, 0.3);
     EXPECT_LT(res->fitness, 1.0);
-    EXPECT_LT(res->inlierRmseM, 0.015);
+    // Point-to-point distances between 2 cm voxel clouds are about the spacing; point-to-plane ones
+    // are at the range-noise level.
+    EXPECT_LT(res->inlierRmseM, o.voxelM);
+    EXPECT_LT(res->planeRmseM, 0.006);
     EXPECT_NEAR(res->shiftM, (start.translation() - res->worldFromSource.translation()).norm(), 1e-9);
     EXPECT_GT(deg(res->rotationRad), 0.3);
 }

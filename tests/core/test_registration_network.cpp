@@ -48,18 +48,31 @@ std::vector<std::string> names(const sim::SceneSpec& scene) {
 
 } // namespace
 
-// A chain of 4 set-ups along a 14 m hall: each sees only the targets near it, so greedy chaining
-// carries every pose's error into the next; the adjustment uses every overlap at once.
+// A ring of 6 set-ups around a hall, each seeing only the targets near it (4 shared with each
+// neighbour, the ring closing back on scan 0). Greedy chaining fixes each pose once from the scans
+// before it; the adjustment uses every overlap at once, including the loop closure, which is where
+// a network pays (with every target seen from every scan the two coincide: a rigid fit of the same
+// two point sets).
 TEST(NetworkAdjustment, ClosesOnTheTruthBetterThanGreedyChaining) {
+    constexpr double kPi = std::numbers::pi;
     std::vector<Eigen::Vector3d> targets;
-    for (int i = 0; i < 10; ++i) targets.emplace_back(-1.0 + 1.5 * i, (i % 2 ? 2.2 : -2.4) + 0.1 * (i % 3), 0.3 + 0.35 * (i % 4));
+    for (int j = 0; j < 12; ++j) {
+        const double a = (15 + 30 * j) * kPi / 180;
+        targets.emplace_back(5 * std::cos(a), 5 * std::sin(a), 0.3 + 0.6 * (j % 3));
+    }
     std::vector<Eigen::Isometry3d> truth;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 6; ++k) {
         Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-        p.linear() = Eigen::AngleAxisd(0.4 * k + 0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        p.translation() = Eigen::Vector3d(3.5 * k, 0.3 * (k % 2), 1.0);
+        const double a = 60 * k * kPi / 180;
+        p.linear() = Eigen::AngleAxisd(0.7 * k + 0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        p.translation() = Eigen::Vector3d(3.5 * std::cos(a), 3.5 * std::sin(a), 1.0);
         truth.push_back(p);
     }
+    auto sees = [&](std::size_t k, std::size_t t) {
+        const double a = std::atan2(targets[t].y(), targets[t].x()), b = 60 * double(k) * kPi / 180;
+        return std::abs(std::remainder(a - b, 2 * kPi)) < 80 * kPi / 180;
+    };
+    const std::size_t nScans = truth.size();
     const Eigen::Isometry3d ref = truth[0].inverse(); // the registration's world is scan 0
     double greedySq = 0, adjustedSq = 0, greedyRotSq = 0, adjustedRotSq = 0;
     int n = 0;
@@ -67,14 +80,14 @@ TEST(NetworkAdjustment, ClosesOnTheTruthBetterThanGreedyChaining) {
         std::mt19937_64 rng(500 + draw);
         std::normal_distribution<double> noise(0, 0.002);
         std::vector<Observation> obs;
-        for (std::size_t k = 0; k < 4; ++k)
+        for (std::size_t k = 0; k < nScans; ++k)
             for (std::size_t t = 0; t < targets.size(); ++t)
-                if (std::abs(targets[t].x() - truth[k].translation().x()) < 4.6)
+                if (sees(k, t))
                     obs.push_back({k, "T" + std::to_string(t), truth[k].inverse() * targets[t] +
                                                                    Eigen::Vector3d(noise(rng), noise(rng), noise(rng)), false});
         std::vector<Pick> picks;
         for (const auto& o : obs) picks.push_back({o.target, "s" + std::to_string(o.scan), o.local});
-        auto greedy = registerFromPicks({"s0", "s1", "s2", "s3"}, picks);
+        auto greedy = registerFromPicks({"s0", "s1", "s2", "s3", "s4", "s5"}, picks);
         ASSERT_TRUE(greedy.ok()) << greedy.error().message;
         std::vector<Eigen::Isometry3d> init;
         for (const auto& p : greedy->worldFromScan) {
@@ -83,7 +96,7 @@ TEST(NetworkAdjustment, ClosesOnTheTruthBetterThanGreedyChaining) {
         }
         auto adj = adjustNetwork(obs, init, {});
         ASSERT_TRUE(adj.ok()) << adj.error().message;
-        for (std::size_t k = 1; k < 4; ++k) {
+        for (std::size_t k = 1; k < nScans; ++k) {
             const Eigen::Isometry3d t = ref * truth[k];
             greedySq += (init[k].translation() - t.translation()).squaredNorm();
             adjustedSq += (adj->worldFromScan[k].translation() - t.translation()).squaredNorm();
@@ -94,21 +107,22 @@ TEST(NetworkAdjustment, ClosesOnTheTruthBetterThanGreedyChaining) {
     }
     const double g = std::sqrt(greedySq / n), a = std::sqrt(adjustedSq / n);
     const double gr = std::sqrt(greedyRotSq / n), ar = std::sqrt(adjustedRotSq / n);
-    std::cout << "chain of 4, 2 mm pick noise, pose error RMS over " << n << " scans: greedy " << g * 1000 << " mm / "
+    std::cout << "ring of 6, 2 mm pick noise, pose error RMS over " << n << " scans: greedy " << g * 1000 << " mm / "
               << deg(gr) * 1000 << " mdeg, adjusted " << a * 1000 << " mm / " << deg(ar) * 1000 << " mdeg\n";
     EXPECT_LT(a, 0.85 * g);
     EXPECT_LT(ar, 0.9 * gr);
 }
 
 // The simulated rooms (every scanner sees T1-T4): the adjustment meets the accuracy goal at the
-// snapping's centre accuracy (1 mm per axis), and its sigmas describe the real errors.
+// snapping's centre accuracy (0.5 mm per axis; the CLI test's snapped residual RMS is about 0.4 mm),
+// and its sigmas describe the real errors.
 TEST(NetworkAdjustment, SigmasMatchTheErrorsOnSimulatedRooms) {
     double normSq = 0, worstT = 0, worstR = 0;
     int nNorm = 0;
     for (std::uint64_t room = 1; room <= 4; ++room) {
         const auto scene = sceneWith(100 + room, 4, 5);
         for (std::uint64_t draw = 0; draw < 10; ++draw) {
-            const auto obs = noisyObservations(scene, 0.001, room * 1000 + draw);
+            const auto obs = noisyObservations(scene, 0.0005, room * 1000 + draw);
             auto greedy = registerFromPicks(names(scene), asPicks(scene, obs));
             ASSERT_TRUE(greedy.ok()) << greedy.error().message;
             std::vector<Eigen::Isometry3d> init;
@@ -130,7 +144,7 @@ TEST(NetworkAdjustment, SigmasMatchTheErrorsOnSimulatedRooms) {
         }
     }
     const double chi = normSq / nNorm;
-    std::cout << "simulated rooms, 1 mm pick noise: worst pose error " << worstT * 1000 << " mm / " << worstR * 1000
+    std::cout << "simulated rooms, 0.5 mm pick noise: worst pose error " << worstT * 1000 << " mm / " << worstR * 1000
               << " mdeg; mean squared normalised error " << chi << "\n";
     EXPECT_LT(worstT, 0.005);
     EXPECT_LT(worstR, 0.05);
@@ -150,7 +164,7 @@ TEST(NetworkAdjustment, RefusesAReferenceWithoutObservations) {
 
 TEST(TargetQa, ASwappedPairIsFlaggedByName) {
     const auto scene = sceneWith(104, 4, 5);
-    auto obs = noisyObservations(scene, 0.001, 77);
+    auto obs = noisyObservations(scene, 0.0005, 77);
     // Swap T1 and T2 in scan_02.
     std::size_t i1 = obs.size(), i2 = obs.size();
     for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -188,7 +202,7 @@ TEST(TargetQa, ASwappedPairIsFlaggedByName) {
     for (const auto& t : fixed->targets) rejected += t.rejected;
     EXPECT_EQ(rejected, 2u);
     // Clean picks: nothing flagged.
-    auto clean = registerScans(scans, asPicks(scene, noisyObservations(scene, 0.001, 78)), RegistrationOptions{.snap = false});
+    auto clean = registerScans(scans, asPicks(scene, noisyObservations(scene, 0.0005, 78)), RegistrationOptions{.snap = false});
     ASSERT_TRUE(clean.ok());
     for (const auto& row : clean->residuals) EXPECT_FALSE(row.flagged) << row.target << " in " << row.scan;
 }

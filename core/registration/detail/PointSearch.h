@@ -38,9 +38,31 @@ public:
         return tree_.knnSearch(q.data(), k, idx, d2);
     }
     bool nearest(const Eigen::Vector3f& q, std::uint32_t& idx, float& d2) const { return knn(q, 1, &idx, &d2) == 1; }
+    // The nearest point closer than sqrt(maxD2), if any. The bound prunes the descent, which is what
+    // makes ICP's correspondence search cheap for points outside the overlap.
+    bool nearestWithin(const Eigen::Vector3f& q, float maxD2, std::uint32_t& idx, float& d2) const {
+        NearestWithin rs{maxD2};
+        tree_.findNeighbors(rs, q.data(), nanoflann::SearchParams());
+        if (!rs.found) return false;
+        idx = rs.index;
+        d2 = rs.best;
+        return true;
+    }
     std::size_t size() const { return adaptor_.pts->size(); }
 
 private:
+    struct NearestWithin {
+        float best;
+        std::uint32_t index = 0;
+        bool found = false;
+        std::size_t size() const { return found ? 1 : 0; }
+        bool full() const { return true; } // the bound is live from the start
+        bool addPoint(float dist, std::uint32_t i) {
+            if (dist < best) { best = dist; index = i; found = true; }
+            return true;
+        }
+        float worstDist() const { return best; }
+    };
     using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>, PointsAdaptor, 3,
                                                      std::uint32_t>;
     PointsAdaptor adaptor_;
