@@ -13,6 +13,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <unistd.h>
+
 using scantag::testing::runProcess;
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -39,11 +41,19 @@ class CliRegister : public ::testing::Test {
 protected:
     // One simulated room for the suite: 3 scans at 0.2 deg, 3 mm range noise, picks 8 mm per axis
     // off the centre (clicks up to about 2 cm off).
+    // CTest runs each test in its own process, possibly in parallel: the room is simulated once into
+    // a private folder and renamed into place; whoever loses the race uses the winner's.
     static void SetUpTestSuite() {
-        fs::remove_all(kDir);
-        auto s = runProcess(kSim, {"--out", kDir.string(), "--seed", "11", "--scans", "3", "--step-deg", "0.2", "--noise-mm",
-                                   "3", "--pick-noise-mm", "8", "--formats", "ply", "--quiet"});
-        ASSERT_EQ(s.exitCode, 0) << s.err;
+        if (!fs::exists(kDir / "ground_truth.json")) {
+            const fs::path mine = kDir.string() + ".tmp" + std::to_string(::getpid());
+            fs::remove_all(mine);
+            auto s = runProcess(kSim, {"--out", mine.string(), "--seed", "11", "--scans", "3", "--step-deg", "0.2", "--noise-mm",
+                                       "3", "--pick-noise-mm", "8", "--formats", "ply", "--quiet"});
+            ASSERT_EQ(s.exitCode, 0) << s.err;
+            std::error_code ec;
+            fs::rename(mine, kDir, ec);
+            if (ec) fs::remove_all(mine);
+        }
         truth = json::parse(readText(kDir / "ground_truth.json"));
     }
     static std::vector<std::string> scans() {
