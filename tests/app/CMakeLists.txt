@@ -17,3 +17,7 @@ endif()
 scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tags scantag-cli)
 target_compile_definitions(test_cli_tags PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- scantag-cli register (h-reg) ---
+scantag_add_test(NAME test_cli_register LABEL core SOURCES test_cli_register.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_register scantag-cli scantag-sim)

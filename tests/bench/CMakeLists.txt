@@ -8,3 +8,7 @@ target_compile_options(scantag-bench-import PRIVATE -Wall -Wextra)
 add_test(NAME bench_import_smoke
   COMMAND scantag-bench-import --points 20000 --runs 1 --dir ${SCANTAG_TEST_TMP}/bench)
 set_tests_properties(bench_import_smoke PROPERTIES LABELS core TIMEOUT 300)
+
+# Benchmarks: executables printing figures against a peer run side by side (not CTest tests).
+add_executable(bench_icp bench_icp.cpp)
+target_link_libraries(bench_icp PRIVATE scantag::core nlohmann_json::nlohmann_json)

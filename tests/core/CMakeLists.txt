@@ -59,3 +59,8 @@ scantag_add_test(NAME test_core_rfid_import LABEL core
   SOURCES test_rfid_reader_csv.cpp test_rfid_llrp.cpp test_rfid_import.cpp test_rfid_positions.cpp RfidRobotSim.h
   LIBS scantag::core)
 target_compile_definitions(test_core_rfid_import PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- registration (h-reg): snapping, proposals, network adjustment, QA, ICP on simulated rooms ---
+scantag_add_test(NAME test_core_registration LABEL core
+  SOURCES test_registration_targets.cpp test_registration_network.cpp test_registration_icp.cpp
+  LIBS scantag::core)
