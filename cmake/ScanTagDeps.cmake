@@ -4,6 +4,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
+# The project file (core/project): SQLite through its C API, point chunks through zstd.
+find_package(SQLite3 REQUIRED)
+find_package(zstd REQUIRED CONFIG)
 if(SCANTAG_FUZZ)
   return() # core and the fuzz targets need nothing more
 endif()

@@ -107,13 +107,25 @@ list(APPEND core_io_sources
   io/e57/E57Reader.cpp
 )
 
+# --- project (h-project): the .stproj file, SQLite + zstd point chunks ---
+set(core_project_sources
+  project/PointCodec.cpp
+  project/ProjectSchema.cpp
+  project/ProjectScans.cpp
+  project/ProjectStore.cpp
+  project/ProjectTables.cpp
+  project/SourceChecksum.cpp
+  project/Sqlite.cpp
+)
+
 add_library(scantag_core STATIC
-  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources})
+  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources}
+  ${core_project_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)
 target_compile_options(scantag_core PRIVATE -Wall -Wextra)
 target_link_libraries(scantag_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 zstd::libzstd_shared)
 set_target_properties(scantag_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

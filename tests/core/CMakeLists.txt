@@ -54,3 +54,11 @@ scantag_add_test(NAME test_core_io_rigs LABEL core
   SOURCES test_rig_math.cpp test_rig_readers.cpp test_rig_sim.cpp
   LIBS scantag::core)
 add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary
+
+# --- project (h-project): the .stproj file; the crash test runs project_crash_child ---
+scantag_add_test(NAME test_core_project LABEL core
+  SOURCES test_project_store.cpp test_project_corrupt.cpp test_project_crash.cpp
+  LIBS scantag::core SQLite::SQLite3 zstd::libzstd_shared)
+add_executable(project_crash_child project_crash_child.cpp)
+target_link_libraries(project_crash_child PRIVATE scantag::core)
+add_dependencies(test_core_project project_crash_child)
