@@ -24,6 +24,9 @@ struct RunOptions {
 };
 int runPipeline(const RunOptions& options);
 
+// `project info FILE`: a JSON summary (scans, points, element counts, schema version) on stdout.
+int runProjectInfo(const std::string& file);
+
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);
 

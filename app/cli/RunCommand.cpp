@@ -1,4 +1,5 @@
 #include "Commands.h"
+#include "ProjectCommand.h"
 
 #include "plugins/sdk/PluginHost.h"
 #include "core/model/Model.h"
@@ -26,10 +27,6 @@ std::string relativeTo(const std::filesystem::path& file, const std::filesystem:
 } // namespace
 
 int runPipeline(const RunOptions& opt) {
-    if (opt.project) {
-        printError("scantag-cli run: " + *opt.project + ": project files (.stproj) are not supported by this version");
-        return 1;
-    }
     TaskContext ctx;
     ctx.log = [](LogLevel level, std::string_view msg) {
         if (level >= LogLevel::Warning) std::cerr << msg << '\n';
@@ -56,9 +53,13 @@ int runPipeline(const RunOptions& opt) {
         model.scans.push_back({s.name, relativeTo(s.sourceFile, opt.outDir), s.cloud.size(), s.worldFromScan});
 
     // Register (from picks, when given).
+    std::optional<std::vector<registration::Pick>> picksRead;
+    std::optional<registration::PickRegistrationResult> solved;
+    std::optional<std::vector<rfid::TagRecord>> tagsRead;
     if (opt.picks) {
         auto picks = registration::readPicksCsv(*opt.picks);
         if (!picks) { printError(picks.error().describe()); return 1; }
+        picksRead = *picks;
         std::vector<std::string> scanNames;
         for (const auto& s : scans) scanNames.push_back(s.name);
         auto reg = registration::registerFromPicks(scanNames, *picks, ctx);
@@ -69,6 +70,7 @@ int runPipeline(const RunOptions& opt) {
         model::RegistrationSummary summary{reg->rmsM, {}};
         for (const auto& t : reg->targets) summary.targets.push_back({t.id, t.residualM, false});
         model.registration = summary;
+        solved = std::move(*reg);
     }
 
     if (opt.tags) {
@@ -76,6 +78,7 @@ int runPipeline(const RunOptions& opt) {
         auto tags = rfid::readTagTable(*opt.tags);
         if (!tags) { printError(tags.error().describe()); return 1; }
         std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+        tagsRead = std::move(*tags);
     }
 
     std::error_code ec;
@@ -88,6 +91,9 @@ int runPipeline(const RunOptions& opt) {
     std::cout << "wrote " << out.string() << ": " << scans.size() << " scans, " << points << " points";
     if (model.registration) std::cout << ", registration rms " << model.registration->rmsM * 1000 << " mm";
     std::cout << '\n';
+    if (opt.project)
+        return saveRunToProject(*opt.project, scans, picksRead ? &*picksRead : nullptr, solved ? &*solved : nullptr,
+                                tagsRead ? &*tagsRead : nullptr, ctx);
     return 0;
 }
 

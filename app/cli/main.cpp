@@ -25,6 +25,12 @@ int main(int argc, char** argv) {
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc
 
+    std::string projectFile;
+    auto* project = app.add_subcommand("project", "Inspect a project file (.stproj)");
+    project->require_subcommand(1);
+    auto* projectInfo = project->add_subcommand("info", "Print a JSON summary of a project");
+    projectInfo->add_option("file", projectFile, "Project file (.stproj)")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -41,6 +47,7 @@ int main(int argc, char** argv) {
     try {
         if (*info) return scantag::cli::runInfo(infoFiles);
         if (*runCmd) return scantag::cli::runPipeline(run);
+        if (*projectInfo) return scantag::cli::runProjectInfo(projectFile);
         if (scantag::cli::tagsChosen(*tagsCmd)) return scantag::cli::runTags(*tagsCmd);
     } catch (const std::bad_alloc&) {
         scantag::cli::printError("scantag-cli: out of memory");

@@ -15,3 +15,7 @@ endif()
 # --- scantag-cli tags (h-rfid) ---
 scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tags scantag-cli)
+
+# --- scantag-cli run --project / project info (h-project) ---
+scantag_add_test(NAME test_cli_project LABEL core SOURCES test_cli_project.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_project scantag-cli scantag-sim)

@@ -1,0 +1,19 @@
+#pragma once
+// `run --project`: saves a pipeline run into a project file, creating it if needed. Scans replace
+// those of the same name (others stay); picks, the registration (appended) and tags replace theirs
+// when given. One transaction; returns the exit code (1: one stderr line naming the file).
+#include "core/geometry/Scan.h"
+#include "core/registration/PickRegistration.h"
+#include "core/rfid/TagRecord.h"
+#include "core/tasks/TaskContext.h"
+
+#include <string>
+#include <vector>
+
+namespace scantag::cli {
+
+int saveRunToProject(const std::string& file, const std::vector<Scan>& scans,
+                     const std::vector<registration::Pick>* picks, const registration::PickRegistrationResult* reg,
+                     const std::vector<rfid::TagRecord>* tags, const TaskContext& ctx);
+
+} // namespace scantag::cli
