@@ -55,28 +55,29 @@ bool parseCodecName(const std::string& name, Transform& t) {
     return false;
 }
 
-std::vector<std::uint8_t> encodeChunk(const void* raw, std::size_t n, std::size_t size, Transform t, int level) {
+void encodeChunk(const void* raw, std::size_t n, std::size_t size, Transform t, ByteBuffer& out, int level) {
     const std::size_t bytes = n * size;
-    std::vector<std::uint8_t> planes(bytes);
+    thread_local ByteBuffer planes, delta;
+    planes.resize(bytes);
     if (t == Transform::DeltaShuffle) {
-        std::vector<std::uint32_t> delta(n);
-        std::memcpy(delta.data(), raw, bytes);
+        delta.resize(bytes);
+        auto* d = reinterpret_cast<std::uint32_t*>(delta.data.get());
+        std::memcpy(d, raw, bytes);
         // Unsigned wrap-around: differences of any int32 values round-trip exactly.
-        for (std::size_t i = n; i-- > 1;) delta[i] -= delta[i - 1];
-        shuffle(reinterpret_cast<const std::uint8_t*>(delta.data()), planes.data(), n, 4);
+        for (std::size_t i = n; i-- > 1;) d[i] -= d[i - 1];
+        shuffle(delta.data.get(), planes.data.get(), n, 4);
     } else {
-        shuffle(static_cast<const std::uint8_t*>(raw), planes.data(), n, size);
+        shuffle(static_cast<const std::uint8_t*>(raw), planes.data.get(), n, size);
     }
-    std::vector<std::uint8_t> out(ZSTD_compressBound(bytes));
+    out.resize(ZSTD_compressBound(bytes));
     ZSTD_CCtx* c = threadCCtx();
     ZSTD_CCtx_reset(c, ZSTD_reset_session_and_parameters);
     ZSTD_CCtx_setParameter(c, ZSTD_c_compressionLevel, level);
     ZSTD_CCtx_setParameter(c, ZSTD_c_checksumFlag, 1);
     ZSTD_CCtx_setParameter(c, ZSTD_c_contentSizeFlag, 1);
-    const std::size_t written = ZSTD_compress2(c, out.data(), out.size(), planes.data(), bytes);
+    const std::size_t written = ZSTD_compress2(c, out.data.get(), out.size, planes.data.get(), bytes);
     if (ZSTD_isError(written)) throw std::logic_error(std::string("zstd compress: ") + ZSTD_getErrorName(written));
-    out.resize(written);
-    return out;
+    out.size = written;
 }
 
 Status decodeChunk(std::span<const std::uint8_t> blob, void* out, std::size_t n, std::size_t size, Transform t,
@@ -88,8 +89,10 @@ Status decodeChunk(std::span<const std::uint8_t> blob, void* out, std::size_t n,
     if (declared != bytes)
         return Error{ErrorCode::MalformedFile, what + ": compressed data declares " + std::to_string(declared) +
                                                    " bytes, the chunk table says " + std::to_string(bytes)};
-    std::unique_ptr<std::uint8_t[]> planes(new std::uint8_t[bytes ? bytes : 1]);
-    const std::size_t got = ZSTD_decompressDCtx(threadDCtx(), planes.get(), bytes, blob.data(), blob.size());
+    thread_local ByteBuffer scratch;
+    scratch.resize(bytes ? bytes : 1);
+    std::uint8_t* planes = scratch.data.get();
+    const std::size_t got = ZSTD_decompressDCtx(threadDCtx(), planes, bytes, blob.data(), blob.size());
     if (ZSTD_isError(got))
         return Error{ErrorCode::MalformedFile, what + ": compressed data is damaged (" + ZSTD_getErrorName(got) + ")"};
     if (got != bytes)
@@ -97,10 +100,10 @@ Status decodeChunk(std::span<const std::uint8_t> blob, void* out, std::size_t n,
                                                    std::to_string(bytes)};
     if (t == Transform::DeltaShuffle) {
         auto* v = static_cast<std::uint32_t*>(out);
-        unshuffle(planes.get(), reinterpret_cast<std::uint8_t*>(v), n, 4);
+        unshuffle(planes, reinterpret_cast<std::uint8_t*>(v), n, 4);
         for (std::size_t i = 1; i < n; ++i) v[i] += v[i - 1];
     } else {
-        unshuffle(planes.get(), static_cast<std::uint8_t*>(out), n, size);
+        unshuffle(planes, static_cast<std::uint8_t*>(out), n, size);
     }
     return {};
 }

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,9 +24,24 @@ enum class Transform : std::uint8_t {
 const char* codecName(Transform t);
 bool parseCodecName(const std::string& name, Transform& t);
 
+// A growable byte buffer that is never zero-filled and keeps its capacity, so chunk after chunk
+// reuses memory already faulted in (fresh 10 MB buffers cost more in page faults than zstd).
+struct ByteBuffer {
+    std::unique_ptr<std::uint8_t[]> data;
+    std::size_t size = 0, capacity = 0;
+    void resize(std::size_t n) {
+        if (n > capacity) {
+            data.reset(new std::uint8_t[n]);
+            capacity = n;
+        }
+        size = n;
+    }
+};
+
 // `level`: zstd level; 1 balances speed and size for float scans (see docs/formats/project.md).
-std::vector<std::uint8_t> encodeChunk(const void* raw, std::size_t elementCount, std::size_t elementSize, Transform t,
-                                      int level = 1);
+// The frame goes to `out`; scratch space is per thread.
+void encodeChunk(const void* raw, std::size_t elementCount, std::size_t elementSize, Transform t, ByteBuffer& out,
+                 int level = 1);
 
 // Decodes into `out`, which must hold exactly elementCount * elementSize bytes. `what` names the
 // chunk in errors ("scan 'a', field xyz, chunk 3"). MalformedFile when the frame is damaged, its

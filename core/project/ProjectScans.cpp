@@ -3,10 +3,14 @@
 // on worker threads while this thread talks to SQLite, so I/O and coding overlap.
 #include "core/project/ProjectStore.h"
 
+#include "core/project/CoderThreads.h"
 #include "core/project/PointCodec.h"
 #include "core/project/Sqlite.h"
 #include "core/project/StoredValues.h"
 
+#include <sys/mman.h>
+
+#include <array>
 #include <deque>
 #include <future>
 #include <sstream>
@@ -74,6 +78,18 @@ std::vector<std::string> splitFields(const std::string& s) {
 
 std::size_t chunkCount(std::size_t n, std::size_t per) { return (n + per - 1) / per; }
 
+// Sizes an attribute array for decoding into. Large arrays are asked to use transparent huge
+// pages before their first touch: faulting in 4 KiB pages costs about as much as decoding them.
+template <typename T>
+void sizeForDecode(std::vector<T>& v, std::size_t n) {
+    v.reserve(n);
+    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(v.data()) + n * sizeof(T)) & ~(kHuge - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
+    v.resize(n);
+}
+
 } // namespace
 
 Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksum, const TaskContext& ctx) {
@@ -130,24 +146,45 @@ Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksu
             totalBytes += f.count * f.def->elementSize;
         }
         Stmt chunk(*db_, "INSERT INTO scan_chunks(scan_id, field, chunk, element_count, codec, data) VALUES(?, ?, ?, ?, ?, ?)");
-        std::deque<std::future<std::vector<std::uint8_t>>> inFlight;
+        // Output slots reused round-robin: at most kCodersInFlight + 1 jobs are out at once.
+        std::array<detail::ByteBuffer, kCodersInFlight + 2> slots;
+        std::deque<std::future<void>> inFlight;
         std::size_t next = 0, doneBytes = 0;
         auto launch = [&] {
-            const Job& j = jobs[next++];
+            const Job& j = jobs[next];
+            detail::ByteBuffer* out = &slots[next % slots.size()];
+            ++next;
             const std::uint8_t* src = j.field->data + j.chunk * kChunkPoints * j.field->def->elementSize;
-            inFlight.push_back(std::async(std::launch::async, [src, j] {
-                return detail::encodeChunk(src, j.count, j.field->def->elementSize, j.field->def->transform);
+            inFlight.push_back(detail::CoderThreads::instance().submit([src, j, out] {
+                detail::encodeChunk(src, j.count, j.field->def->elementSize, j.field->def->transform, *out);
             }));
+        };
+        auto drain = [&] {
+            for (auto& f : inFlight) f.wait();
+            inFlight.clear();
         };
         for (std::size_t k = 0; k < jobs.size(); ++k) {
             while (next < jobs.size() && inFlight.size() < kCodersInFlight + 1) launch();
-            const auto blob = inFlight.front().get();
+            try {
+                inFlight.front().get();
+            } catch (...) {
+                inFlight.pop_front();
+                drain();
+                throw;
+            }
             inFlight.pop_front();
-            if (ctx.cancelled()) return Error{ErrorCode::Cancelled, db_->subject() + ": saving " + what + " cancelled"};
+            if (ctx.cancelled()) {
+                drain();
+                return Error{ErrorCode::Cancelled, db_->subject() + ": saving " + what + " cancelled"};
+            }
             const Job& j = jobs[k];
+            const auto& blob = slots[k % slots.size()];
             chunk.bind(1, id).bind(2, j.field->def->name).bind(3, j.chunk).bind(4, j.count)
-                .bind(5, detail::codecName(j.field->def->transform)).bindBlob(6, blob.data(), blob.size());
-            if (auto st = chunk.run(); !st) return st;
+                .bind(5, detail::codecName(j.field->def->transform)).bindBlob(6, blob.data.get(), blob.size);
+            if (auto st = chunk.run(); !st) {
+                drain();
+                return st;
+            }
             doneBytes += j.count * j.field->def->elementSize;
             ctx.report(totalBytes ? double(doneBytes) / double(totalBytes) : 1);
         }
@@ -299,23 +336,28 @@ Result<Scan> ProjectStore::loadScan(const std::string& name, const TaskContext& 
     scan.scannerOrigin = info.scannerOrigin;
     Cloud& c = scan.cloud;
     c.origin = row.cloudOrigin;
-    c.positions.resize(n);
+    sizeForDecode(c.positions, n);
     for (const auto& f : info.fields) {
-        if (f == "intensity") c.intensity.resize(n);
-        if (f == "rgb") c.rgb.resize(n);
-        if (f == "normals") c.normals.resize(n);
+        if (f == "intensity") sizeForDecode(c.intensity, n);
+        if (f == "rgb") sizeForDecode(c.rgb, n);
+        if (f == "normals") sizeForDecode(c.normals, n);
     }
     if (cells) {
         c.grid.rows = info.gridRows;
         c.grid.cols = info.gridCols;
-        c.grid.cellToPoint.resize(cells);
+        sizeForDecode(c.grid.cellToPoint, cells);
     }
     const auto views = fieldViews(c);
 
     std::size_t totalBytes = 0, doneBytes = 0;
     for (const auto& v : views) totalBytes += v.count * v.def->elementSize;
-    Stmt q(*db_, "SELECT field, chunk, element_count, data FROM scan_chunks WHERE scan_id = ? ORDER BY field, chunk");
+    // Blobs are read with sqlite3_blob_read straight into reused slots: no SQLite-side copy of
+    // each chunk and no fresh buffer per chunk.
+    Stmt q(*db_, "SELECT id, field, chunk, element_count FROM scan_chunks WHERE scan_id = ? ORDER BY field, chunk");
     q.bind(1, row.id);
+    std::array<detail::ByteBuffer, kCodersInFlight + 1> slots;
+    sqlite3_blob* handle = nullptr;
+    struct BlobClose { sqlite3_blob*& h; ~BlobClose() { if (h) sqlite3_blob_close(h); } } closeHandle{handle};
     std::deque<std::future<Status>> inFlight;
     Status firstError;
     auto settle = [&](std::size_t keep) {
@@ -325,24 +367,32 @@ Result<Scan> ProjectStore::loadScan(const std::string& name, const TaskContext& 
             if (!st && firstError) firstError = st;
         }
     };
-    for (;;) {
+    for (std::size_t job = 0;; ++job) {
         auto r = q.step();
         if (!r) { settle(0); return r.error(); }
         if (!*r) break;
-        const std::string field = q.text(0);
+        const std::int64_t rowid = q.i64(0);
+        const std::string field = q.text(1);
         const auto view = std::find_if(views.begin(), views.end(), [&](const FieldView& v) { return field == v.def->name; });
-        const std::size_t k = std::size_t(q.i64(1)), count = std::size_t(q.i64(2));
-        const auto b = q.blob(3);
-        // The blob pointer dies at the next step(), so the coder gets its own copy.
-        auto blob = std::make_shared<std::vector<std::uint8_t>>(b.begin(), b.end());
-        std::uint8_t* dst = view->data + k * per * view->def->elementSize;
-        const FieldDef* def = view->def;
+        const std::size_t k = std::size_t(q.i64(2)), count = std::size_t(q.i64(3));
         std::string where = what + ", field " + field + ", chunk " + std::to_string(k);
         settle(kCodersInFlight - 1);
         if (!firstError) break;
         if (ctx.cancelled()) { settle(0); return Error{ErrorCode::Cancelled, what + ": loading cancelled"}; }
-        inFlight.push_back(std::async(std::launch::async, [blob, dst, count, def, where = std::move(where)] {
-            return detail::decodeChunk(*blob, dst, count, def->elementSize, def->transform, where);
+        const int rc = handle ? sqlite3_blob_reopen(handle, rowid)
+                              : sqlite3_blob_open(db_->get(), "main", "scan_chunks", "data", rowid, 0, &handle);
+        if (rc != SQLITE_OK) { settle(0); return fail(ErrorCode::Internal, where + ": cannot read"); }
+        detail::ByteBuffer& slot = slots[job % slots.size()];
+        slot.resize(std::size_t(sqlite3_blob_bytes(handle)));
+        if (sqlite3_blob_read(handle, slot.data.get(), int(slot.size), 0) != SQLITE_OK) {
+            settle(0);
+            return fail(ErrorCode::Internal, where + ": cannot read");
+        }
+        std::uint8_t* dst = view->data + k * per * view->def->elementSize;
+        const FieldDef* def = view->def;
+        const std::span<const std::uint8_t> blob(slot.data.get(), slot.size);
+        inFlight.push_back(detail::CoderThreads::instance().submit([blob, dst, count, def, where = std::move(where)] {
+            return detail::decodeChunk(blob, dst, count, def->elementSize, def->transform, where);
         }));
         doneBytes += count * def->elementSize;
         ctx.report(totalBytes ? double(doneBytes) / double(totalBytes) : 1);

@@ -98,7 +98,9 @@ TEST(ProjectChecksum, FileChecksumStreamsAndNamesMissingFiles) {
 TEST(ProjectCodec, EveryTransformRoundTripsAndDamageIsCaught) {
     std::vector<std::int32_t> grid(100000);
     for (std::size_t i = 0; i < grid.size(); ++i) grid[i] = (i % 13 == 0) ? -1 : std::int32_t(i * 3 - 7);
-    const auto blob = detail::encodeChunk(grid.data(), grid.size(), 4, detail::Transform::DeltaShuffle);
+    detail::ByteBuffer encoded;
+    detail::encodeChunk(grid.data(), grid.size(), 4, detail::Transform::DeltaShuffle, encoded);
+    const std::vector<std::uint8_t> blob(encoded.data.get(), encoded.data.get() + encoded.size);
     EXPECT_LT(blob.size(), grid.size() * 4 / 20); // mostly constant differences compress far
     std::vector<std::int32_t> back(grid.size());
     ASSERT_TRUE(isOk(detail::decodeChunk(blob, back.data(), back.size(), 4, detail::Transform::DeltaShuffle, "grid")));

@@ -12,6 +12,7 @@ set(fuzz_las_SEEDS las/laspy/simple1_1.las las/laspy/simple1_4.las las/laspy/1_4
 set(fuzz_pcd_SEEDS clouds/pdal-edgecases/utm17_space.pcd clouds/pdal-edgecases/autzen-utm.pcd clouds/pcl-room-scans/room_scan1.pcd)
 set(fuzz_ascii_SEEDS clouds/pdal-edgecases/test.pts clouds/pdal-edgecases/crlf_test.txt clouds/pdal-edgecases/quoted.txt)
 set(fuzz_riglog_SEEDS)
+set(fuzz_project_SEEDS) # builds its own template project; inputs are patches to it
 
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${fuzz_sources})
