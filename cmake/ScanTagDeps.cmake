@@ -10,6 +10,9 @@ find_package(Ceres 2 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+# The project file (core/project): SQLite through its C API, point chunks through zstd.
+find_package(SQLite3 REQUIRED)
+find_package(zstd REQUIRED CONFIG)
 if(SCANTAG_FUZZ)
   return() # core and the fuzz targets need nothing more
 endif()

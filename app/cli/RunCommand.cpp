@@ -1,4 +1,5 @@
 #include "Commands.h"
+#include "ProjectCommand.h"
 
 #include "plugins/sdk/PluginHost.h"
 #include "core/io/IoSupport.h"
@@ -28,10 +29,6 @@ std::string relativeTo(const std::filesystem::path& file, const std::filesystem:
 } // namespace
 
 int runPipeline(const RunOptions& opt) {
-    if (opt.project) {
-        printError("scantag-cli run: " + *opt.project + ": project files (.stproj) are not supported by this version");
-        return 1;
-    }
     TaskContext ctx;
     ctx.log = [](LogLevel level, std::string_view msg) {
         if (level >= LogLevel::Warning) std::cerr << msg << '\n';
@@ -58,12 +55,18 @@ int runPipeline(const RunOptions& opt) {
         model.scans.push_back({s.name, relativeTo(s.sourceFile, opt.outDir), s.cloud.size(), s.worldFromScan});
 
     // Register (from picks, when given).
+    std::optional<std::vector<registration::Pick>> picksRead;
+    std::optional<registration::RegistrationResult> solved;
     if (opt.picks) {
+        auto picks = registration::readPicksCsv(*opt.picks);
+        if (!picks) { printError(picks.error().describe()); return 1; }
+        picksRead = std::move(*picks);
         auto reg = runRegistration(scans, *opt.picks, opt.registration, ctx);
         if (!reg) { printError(reg.error().describe()); return 1; }
         for (std::size_t i = 0; i < scans.size(); ++i)
             if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
         model.registration = registration::toModelSummary(*reg);
+        solved = std::move(*reg);
     }
 
     std::optional<std::vector<rfid::TagRecord>> tags;
@@ -96,6 +99,9 @@ int runPipeline(const RunOptions& opt) {
     std::cout << "wrote " << out.string() << ": " << scans.size() << " scans, " << points << " points";
     if (model.registration) std::cout << ", registration rms " << model.registration->rmsM * 1000 << " mm";
     std::cout << '\n';
+    if (opt.project)
+        return saveRunToProject(*opt.project, scans, picksRead ? &*picksRead : nullptr, solved ? &*solved : nullptr,
+                                tags ? &*tags : nullptr, ctx);
     return 0;
 }
 

@@ -21,3 +21,7 @@ target_compile_definitions(test_cli_tags PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_S
 # --- scantag-cli register (h-reg) ---
 scantag_add_test(NAME test_cli_register LABEL core SOURCES test_cli_register.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_register scantag-cli scantag-sim)
+
+# --- scantag-cli run --project / project info (h-project) ---
+scantag_add_test(NAME test_cli_project LABEL core SOURCES test_cli_project.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_project scantag-cli scantag-sim)

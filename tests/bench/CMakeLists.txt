@@ -12,3 +12,6 @@ set_tests_properties(bench_import_smoke PROPERTIES LABELS core TIMEOUT 300)
 # Benchmarks: executables printing figures against a peer run side by side (not CTest tests).
 add_executable(bench_icp bench_icp.cpp)
 target_link_libraries(bench_icp PRIVATE scantag::core nlohmann_json::nlohmann_json)
+# Benchmarks: run by hand, never by CTest (timings on a shared machine are not pass/fail).
+add_executable(bench_project bench_project.cpp)
+target_link_libraries(bench_project PRIVATE scantag::core)

@@ -64,3 +64,10 @@ target_compile_definitions(test_core_rfid_import PRIVATE SCANTAG_SOURCE_DIR="${P
 scantag_add_test(NAME test_core_registration LABEL core
   SOURCES test_registration_targets.cpp test_registration_network.cpp test_registration_icp.cpp
   LIBS scantag::core)
+# --- project (h-project): the .stproj file; the crash test runs project_crash_child ---
+scantag_add_test(NAME test_core_project LABEL core
+  SOURCES test_project_store.cpp test_project_corrupt.cpp test_project_crash.cpp
+  LIBS scantag::core SQLite::SQLite3 zstd::libzstd_shared)
+add_executable(project_crash_child project_crash_child.cpp)
+target_link_libraries(project_crash_child PRIVATE scantag::core)
+add_dependencies(test_core_project project_crash_child)

@@ -23,6 +23,7 @@ set(fuzz_llrp_SEEDS rfid/llrp-captures/ro_access_report_stream_45msgs.bin
 set(fuzz_tag_payload_SAMPLES tag_payload_wall.bin)
 set(fuzz_tag_table_SAMPLES tags_sample.csv)
 set(fuzz_reader_csv_SAMPLES reader_export_sample.csv user_memory_log_sample.csv)
+set(fuzz_project_SEEDS) # builds its own template project; inputs are patches to it
 
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${fuzz_sources})
