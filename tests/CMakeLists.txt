@@ -22,7 +22,6 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(app)
-add_subdirectory(bench) # h-reg: bench_icp
 if(SCANTAG_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

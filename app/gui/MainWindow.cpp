@@ -36,6 +36,8 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QVBoxLayout>
 
 #ifndef SCANTAG_VERSION
@@ -78,7 +80,8 @@ QString colourModeName(ColourMode mode) {
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), runner_(std::make_unique<widgets::TaskRunner>()), scans_(new widgets::ScanCollection(this)),
+    : QMainWindow(parent), runner_(std::make_unique<widgets::TaskRunner>()), undoStack_(new QUndoStack(this)),
+      scans_(new widgets::ScanCollection(this)),
       recent_(new widgets::RecentFiles(this)) {
     setWindowTitle(kApp);
     setWindowIcon(QIcon(QStringLiteral(":/scantag/icons/scantag.svg")));
@@ -150,6 +153,7 @@ void MainWindow::createDocks() {
     registrationPanel_ = new widgets::RegistrationPanel;
     structurePanel_ = new widgets::StructurePanel;
     tagsPanel_ = new widgets::TagsPanel;
+    tagsPanel_->setUndoStack(undoStack_);
     reviewPanel_ = new widgets::ReviewPanel;
     logPanel_ = new widgets::LogPanel;
     QDockWidget* scans = addPanelDock(scansPanel_, tr("Scans"), QStringLiteral("scansDock"), Qt::LeftDockWidgetArea);
@@ -158,6 +162,12 @@ void MainWindow::createDocks() {
     QDockWidget* tags = addPanelDock(tagsPanel_, tr("Tags"), QStringLiteral("tagsDock"), Qt::RightDockWidgetArea);
     QDockWidget* review = addPanelDock(reviewPanel_, tr("Review"), QStringLiteral("reviewDock"), Qt::RightDockWidgetArea);
     logDock_ = addPanelDock(logPanel_, tr("Log"), QStringLiteral("logDock"), Qt::BottomDockWidgetArea);
+    auto* history = new QUndoView(undoStack_);
+    history->setObjectName(QStringLiteral("undoHistory"));
+    history->setEmptyLabel(tr("<opened>"));
+    QDockWidget* historyDock = addPanelDock(history, tr("Undo History"), QStringLiteral("undoHistoryDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(logDock_, historyDock);
+    logDock_->raise();
     tabifyDockWidget(reg, structure);
     reg->raise();
     tabifyDockWidget(tags, review);
@@ -184,6 +194,18 @@ void MainWindow::createMenus() {
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence(tr("Ctrl+Q")));
     quit->setMenuRole(QAction::QuitRole);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("editUndo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
+    QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("editRedo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(tr("&Fit all"), view_, &widgets::PointCloudView::fitAll)->setShortcut(QKeySequence(tr("F")));

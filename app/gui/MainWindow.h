@@ -14,6 +14,7 @@ class QActionGroup;
 class QDockWidget;
 class QMenu;
 class QStackedWidget;
+class QUndoStack;
 
 namespace scantag::widgets {
 class LogPanel;
@@ -54,6 +55,8 @@ public:
     widgets::MessageBar* messageBar() const { return messageBar_; }
     widgets::WelcomePanel* welcomePanel() const { return welcome_; }
     QStackedWidget* centralStack() const { return stack_; }
+    // The one undo stack of the session: every panel's edits go here (Edit menu, Undo History dock).
+    QUndoStack* undoStack() const { return undoStack_; }
     // objectName: one of "colourIntensity", "colourRgb", "colourScan", "colourHeight".
     QAction* colourAction(const QString& objectName) const;
 
@@ -79,6 +82,7 @@ private:
     // Owned here, not as a QObject child, so it is destroyed (cancelling and waiting for the worker)
     // in ~MainWindow, before QWidget deletes the child panels a late callback could touch.
     std::unique_ptr<widgets::TaskRunner> runner_;
+    QUndoStack* undoStack_ = nullptr;
     widgets::ScanCollection* scans_ = nullptr;
     widgets::RecentFiles* recent_ = nullptr;
     widgets::PointCloudView* view_ = nullptr;

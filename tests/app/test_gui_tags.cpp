@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QSignalSpy>
 #include <QUndoStack>
 
@@ -85,4 +86,32 @@ TEST(GuiTags, BrokenOrMissingTagTablesAreReportedAndTheScansStillOpen) {
     named = false;
     for (int i = 0; i < win2.logPanel()->entryCount(); ++i) named = named || win2.logPanel()->entryText(i).contains("gone.csv");
     EXPECT_TRUE(named);
+}
+
+TEST(GuiTags, TagEditsGoOnTheWindowsUndoStackAndTheEditMenuUndoesThem) {
+    const QString dir = scratchDir("tags-undo");
+    writeAsciiPly(dir + "/s.ply", 200);
+    writeText(dir + "/tags.csv", tagTable());
+    writeText(dir + "/model.json", modelJson(R"({"file":"tags.csv","count":2})"));
+    MainWindow win;
+    win.show();
+    ASSERT_TRUE(openAndWait(win, {dir + "/model.json"}));
+    auto* panel = win.findChild<w::TagsPanel*>();
+    ASSERT_NE(panel, nullptr);
+    ASSERT_EQ(panel->undoStack(), win.undoStack());
+    ASSERT_EQ(win.undoStack()->count(), 1);
+    auto* undo = win.findChild<QAction*>(QStringLiteral("editUndo"));
+    auto* redo = win.findChild<QAction*>(QStringLiteral("editRedo"));
+    ASSERT_NE(undo, nullptr);
+    ASSERT_NE(redo, nullptr);
+    EXPECT_TRUE(undo->isEnabled());
+    EXPECT_TRUE(undo->text().contains("Load tags from")) << undo->text().toStdString();
+    undo->trigger();
+    EXPECT_EQ(panel->collection()->count(), 0);
+    EXPECT_TRUE(win.view()->markers().empty());
+    EXPECT_FALSE(undo->isEnabled());
+    redo->trigger();
+    EXPECT_EQ(panel->collection()->count(), 2);
+    EXPECT_EQ(win.view()->markers().size(), 1u);
+    EXPECT_NE(win.findChild<QWidget*>(QStringLiteral("undoHistory")), nullptr);
 }
