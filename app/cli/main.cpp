@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     regCmd->add_flag("--propose", reg.propose, "Print RANSAC sphere candidates per scan (proposal,scan,x,y,z,score,support)");
     scantag::cli::addRegistrationFlags(*regCmd, reg.flags);
 
-    const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc
+    const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc|import
 
     std::string projectFile;
     auto* project = app.add_subcommand("project", "Inspect a project file (.stproj)");

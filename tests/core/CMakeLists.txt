@@ -53,6 +53,7 @@ scantag_add_test(NAME test_core_io_rigs LABEL core
   SOURCES test_rig_math.cpp test_rig_readers.cpp test_rig_sim.cpp
   LIBS scantag::core)
 add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary
+target_compile_definitions(test_core_io_rigs PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}") # __FILE__ is relative under ccache base_dir
 
 # --- rfid reader-export import (h-rfid): reader CSV, user-memory log, LLRP, merge, robot positions ---
 scantag_add_test(NAME test_core_rfid_import LABEL core

@@ -335,7 +335,7 @@ TEST(RigLogFuzz, MutatedLogsNeverCrash) {
 }
 
 TEST(RigLog, DocumentedSamplesRead) {
-    const fs::path samples = fs::path(__FILE__).parent_path().parent_path().parent_path() / "docs/formats/samples";
+    const fs::path samples = fs::path(SCANTAG_SOURCE_DIR) / "docs/formats/samples";
     Captured cap;
     auto rot = readRotatingPlatformLog(samples / "rig_rotating_sample.csv", {}, cap.ctx);
     ASSERT_TRUE(rot.ok()) << rot.error().describe();

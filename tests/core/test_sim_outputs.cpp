@@ -203,3 +203,20 @@ TEST(SimTool, BadArgumentsExitWithUsageCode) {
     EXPECT_EQ(runTool("--out " + out + " --formats xyz"), 2);
     EXPECT_EQ(runTool("--out /proc/scantag-sim-cannot-write --step-deg 5 --quiet"), 1);
 }
+
+// Tag positions are in scan 0's frame (the project's UCS), so markers land on a registered model.
+TEST(SimOutputs, TagPositionsAreInScanZerosFrame) {
+    const SceneSpec s = sceneOrDie(SceneOptions{});
+    ASSERT_FALSE(s.scanners.empty());
+    const Eigen::Isometry3d ucsFromRoom = s.scanners.front().worldFromScan.inverse();
+    ASSERT_GT(ucsFromRoom.translation().norm(), 0.1); // else the test could not tell the frames apart
+    const auto rows = lines(tagsCsv(s));
+    ASSERT_EQ(rows.size(), s.tags.size() + 1);
+    for (std::size_t i = 0; i < s.tags.size(); ++i) {
+        const auto c = splitCsv(rows[i + 1]);
+        const Eigen::Vector3d expected = ucsFromRoom * s.tags[i].position;
+        EXPECT_NEAR(std::stod(c[13]), expected.x(), 6e-4) << rows[i + 1];
+        EXPECT_NEAR(std::stod(c[14]), expected.y(), 6e-4) << rows[i + 1];
+        EXPECT_NEAR(std::stod(c[15]), expected.z(), 6e-4) << rows[i + 1];
+    }
+}
