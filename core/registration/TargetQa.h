@@ -1,8 +1,11 @@
 #pragma once
-// Leave-one-out QA of target observations. For observation (scan s, target t): the targets' world
-// positions are re-estimated from the other scans only, scan s's pose is re-solved (rigid, SVD) from
-// its other targets against them, and the residual of t under that pose is its leave-one-out
-// residual. A wrong correspondence cannot hide in its own solve, so it stands out.
+// Leave-one-out QA of target observations. For observation (scan s, target t): scan s's pose relative
+// to each other scan that sees t is re-solved robustly (3-subset consensus, see TargetQa.cpp) from
+// their other common targets, and t's disagreement under that pose is taken; the LOO residual is the
+// smallest over those scans. A wrong label cannot hide in its own solve, and because every reference
+// is one scan's own observations (not a mean over scans) a wrong label elsewhere cannot contaminate
+// the correct observations' values. Without such a scan, a robust solve against the other scans'
+// observations placed by the current poses is used instead.
 // Flagging is iterative: the worst observation above the threshold is flagged and left out of the
 // following rounds, until none exceeds it (so a swapped pair is found one after the other).
 // Threshold: max(minFlagM, factor * median) or above maxFlagM regardless. Flags never exclude by

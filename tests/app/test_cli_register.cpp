@@ -102,11 +102,10 @@ TEST_F(CliRegister, RecoversThePosesAndWritesTheReport) {
     EXPECT_NE(readText(report / "picks.csv").find(",snapped\n"), std::string::npos);
 }
 
-// KNOWN FAILURE, disabled so the label stays usable: in this room (all five targets seen by every
-// scan) the swapped pair contaminates the other scans' leave-one-out world positions and the flags
-// land on the wrong observations (T2@scan_00, T4@scan_01, ...). The core-level swap test passes on
-// another room. Fix in progress: robust re-solves in TargetQa (see the h-reg report).
-TEST_F(CliRegister, DISABLED_ASwappedPairIsFlaggedByNameAndCanBeExcluded) {
+// In this room all five targets are seen by every scan, so a plain mean of the other scans' world
+// positions would carry the swapped labels into every other observation's leave-one-out value (the
+// flags then landed on T2@scan_00, T4@scan_01, ...); the robust per-scan re-solves must not.
+TEST_F(CliRegister, ASwappedPairIsFlaggedByNameAndCanBeExcluded) {
     // Swap T1 and T2 in scan_02.
     std::istringstream in(readText(kDir / "picks.csv"));
     std::string line, text;

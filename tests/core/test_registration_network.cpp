@@ -229,3 +229,36 @@ TEST(Registration, CollinearPicksGiveAnErrorNotAPose) {
     ASSERT_FALSE(bad.ok());
     EXPECT_NE(bad.error().message.find("'nosuch'"), std::string::npos);
 }
+
+// A scan that sees only four targets: each leave-one-out re-solve has exactly three pairs, no
+// redundancy, so a proposal that is wrong (an earlier robust variant picked a 155 degree pose from a
+// thin triangle here) would show as metre-sized LOO values. Clean picks must give millimetres and no
+// flags; one wrong label in that scan must be the one flagged.
+TEST(TargetQa, AFourTargetScanKeepsSmallValuesAndFlagsOnlyItsWrongLabel) {
+    const auto scene = sceneWith(104, 4, 5);
+    auto all = noisyObservations(scene, 0.0005, 79);
+    std::vector<Observation> obs;
+    for (const auto& o : all)
+        if (!(o.scan == 3 && o.target == "T5")) obs.push_back(o);
+    std::size_t inScan3 = 0;
+    for (const auto& o : obs) inScan3 += o.scan == 3;
+    ASSERT_EQ(inScan3, 4u);
+    std::vector<Eigen::Isometry3d> poses;
+    for (std::size_t k = 0; k < scene.scanners.size(); ++k) poses.push_back(truePose(scene, k));
+    const auto clean = leaveOneOut(obs, poses, QaOptions{});
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        ASSERT_TRUE(clean[i].looM.has_value()) << obs[i].target << " in " << obs[i].scan;
+        EXPECT_LT(*clean[i].looM, 0.004) << obs[i].target << " in " << obs[i].scan;
+        EXPECT_FALSE(clean[i].flagged) << obs[i].target << " in " << obs[i].scan;
+    }
+    // Relabel T3 of scan 3 as T5 (a target scan 3 does not otherwise see).
+    std::size_t wrong = obs.size();
+    for (std::size_t i = 0; i < obs.size(); ++i)
+        if (obs[i].scan == 3 && obs[i].target == "T3") wrong = i;
+    ASSERT_LT(wrong, obs.size());
+    obs[wrong].target = "T5";
+    const auto qa = leaveOneOut(obs, poses, QaOptions{});
+    for (std::size_t i = 0; i < obs.size(); ++i) EXPECT_EQ(qa[i].flagged, i == wrong) << obs[i].target << " in " << obs[i].scan;
+    ASSERT_TRUE(qa[wrong].looM.has_value());
+    EXPECT_GT(*qa[wrong].looM, 0.1);
+}
