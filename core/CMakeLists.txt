@@ -107,8 +107,29 @@ list(APPEND core_io_sources
   io/e57/E57Reader.cpp
 )
 
+# --- structure (h-struct): floor, ceiling, walls, occupancy labels, openings, columns, tags ---
+# OpenCV stays private to these .cpp files; the fuzz build (no OpenCV lookup) keeps only the
+# OpenCV-free types and model.json section.
+set(core_structure_sources
+  structure/StructureTypes.cpp
+  structure/StructureParams.cpp
+  structure/Preprocess.cpp
+  structure/FloorCeiling.cpp
+  structure/WallDetector.cpp
+  structure/OccupancyLabeller.cpp
+  structure/OpeningDetector.cpp
+  structure/ColumnDetector.cpp
+  structure/TagRefinement.cpp
+  structure/StructureDetector.cpp
+  model/StructureJson.cpp
+)
+if(SCANTAG_FUZZ)
+  set(core_structure_sources structure/StructureTypes.cpp model/StructureJson.cpp)
+endif()
+
 add_library(scantag_core STATIC
-  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources})
+  ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources}
+  ${core_structure_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)
@@ -117,3 +138,9 @@ target_link_libraries(scantag_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(scantag_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(NOT SCANTAG_FUZZ)
+  target_link_libraries(scantag_core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  # OpenCV 4.6's headers mix enum types, which C++20 deprecates; silence that in our OpenCV users only.
+  set_source_files_properties(structure/WallDetector.cpp structure/OpeningDetector.cpp structure/ColumnDetector.cpp
+    structure/StructureDetector.cpp PROPERTIES COMPILE_OPTIONS -Wno-deprecated-enum-enum-conversion)
+endif()

@@ -1,6 +1,7 @@
 #include "core/model/Model.h"
 
 #include "core/geometry/Scan.h"
+#include "core/model/StructureJson.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,7 @@ std::string toJson(const Model& model) {
             targets.push_back({{"id", t.id}, {"residual_m", t.residualM}, {"rejected", t.rejected}});
         j["registration"] = {{"rms_m", model.registration->rmsM}, {"targets", targets}};
     }
+    if (model.structure) j["structure"] = detail::structureToJson(*model.structure);
     return j.dump(1) + "\n";
 }
 
@@ -104,6 +106,10 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
                 reg.targets.push_back(tr);
             }
         model.registration = reg;
+    }
+    if (const auto st = j.find("structure"); st != j.end()) {
+        if (st->is_object()) model.structure = detail::structureFromJson(*st, who, model.problems);
+        else model.problems.push_back(makeError(ErrorCode::MalformedFile, who + ": \"structure\" is not an object"));
     }
     return model;
 }

@@ -3,6 +3,7 @@
 // (schema "scantag.model/1", documented in docs/formats/model-json.md). Stages that have not run
 // are absent (std::nullopt / empty) and are left out of the JSON; nothing is ever made up.
 #include "core/base/Result.h"
+#include "core/model/StructureSection.h"
 
 #include <Eigen/Geometry>
 
@@ -34,6 +35,7 @@ struct RegistrationSummary {
 struct Model {
     std::vector<ScanEntry> scans;
     std::optional<RegistrationSummary> registration;
+    std::optional<StructureSection> structure; // "structure": floor, ceiling, walls, openings, columns
     // Read only: scan entries that could not be used, each naming the file and the entry. They are
     // skipped so that one broken entry never drops the others.
     std::vector<Error> problems;

@@ -54,3 +54,8 @@ scantag_add_test(NAME test_core_io_rigs LABEL core
   SOURCES test_rig_math.cpp test_rig_readers.cpp test_rig_sim.cpp
   LIBS scantag::core)
 add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary
+
+# --- structure (h-struct): detection on simulated rooms, voxel grid, model.json section ---
+scantag_add_test(NAME test_core_structure LABEL core
+  SOURCES test_structure.cpp test_structure_units.cpp
+  LIBS scantag::core)

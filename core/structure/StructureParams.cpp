@@ -1,0 +1,56 @@
+#include "core/structure/StructureParams.h"
+
+namespace scantag::structure {
+
+ParameterSet structureParameters() {
+    using P = ParamSpec;
+    return ParameterSet("structure", {
+        P::real("voxel_size_m", "Voxel size", "m", 0.02, 0.005, 0.2, "Downsampling grid for the detection stages"),
+        P::integer("outlier_neighbours", "Outlier neighbours", "", 8, 2, 64, "k of the statistical outlier filter"),
+        P::real("outlier_sigma", "Outlier sigma", "", 3.0, 0.5, 20, "Drop points whose mean k-NN distance exceeds mean + sigma * std"),
+        P::real("plane_band_m", "Plane band", "m", 0.03, 0.005, 0.2, "Half-width of the band of points fitted to floor, ceiling and walls"),
+        P::real("histogram_bin_m", "Height histogram bin", "m", 0.01, 0.002, 0.1),
+        P::real("top_view_cell_m", "Top-view cell", "m", 0.02, 0.005, 0.2, "Pixel size of the top-view image I"),
+        P::real("wall_band_below_ceiling_m", "Wall band depth", "m", 0.18, 0.06, 2.0,
+                "The top view uses points from this far below the ceiling up to 4 cm below it: above wardrobes, doors and windows"),
+        P::real("min_wall_length_m", "Minimum wall length", "m", 0.4, 0.1, 5.0),
+        P::real("wall_assign_m", "Wall assignment distance", "m", 0.06, 0.01, 0.3),
+        P::real("wall_fit_m", "Wall fit band", "m", 0.015, 0.003, 0.1, "Half-width of the final least-squares refit"),
+        P::real("label_cell_m", "Occupancy cell", "m", 0.02, 0.005, 0.2),
+        P::real("label_on_plane_m", "On-plane tolerance", "m", 0.03, 0.005, 0.2, "A return this close to the wall plane occupies its cell"),
+        P::real("min_opening_size_m", "Minimum opening size", "m", 0.3, 0.05, 3.0),
+        P::real("door_floor_gap_m", "Door floor gap", "m", 0.1, 0.0, 0.5, "An opening starting this close to the floor is a door"),
+        P::real("hole_max_depth_m", "Hole depth", "m", 4.0, 0.2, 50.0,
+                "A sill opening that looks into space closer than this is a hole (interior), otherwise a window"),
+        P::real("column_min_size_m", "Column minimum size", "m", 0.1, 0.02, 2.0),
+        P::real("column_max_size_m", "Column maximum size", "m", 1.2, 0.1, 5.0),
+        P::real("tag_tolerance_m", "Tag tolerance", "m", 0.06, 0.005, 0.5, "A tag matches when each dimension is this close"),
+        P::integer("threads", "Threads", "", 2, 1, 16),
+    });
+}
+
+StructureParams StructureParams::from(const ParameterSet& s) {
+    StructureParams p;
+    p.voxelSizeM = s.getDouble("voxel_size_m");
+    p.outlierNeighbours = int(s.getInt("outlier_neighbours"));
+    p.outlierSigma = s.getDouble("outlier_sigma");
+    p.planeBandM = s.getDouble("plane_band_m");
+    p.histogramBinM = s.getDouble("histogram_bin_m");
+    p.topViewCellM = s.getDouble("top_view_cell_m");
+    p.wallBandBelowCeilingM = s.getDouble("wall_band_below_ceiling_m");
+    p.minWallLengthM = s.getDouble("min_wall_length_m");
+    p.wallAssignM = s.getDouble("wall_assign_m");
+    p.wallFitM = s.getDouble("wall_fit_m");
+    p.labelCellM = s.getDouble("label_cell_m");
+    p.labelOnPlaneM = s.getDouble("label_on_plane_m");
+    p.minOpeningSizeM = s.getDouble("min_opening_size_m");
+    p.doorFloorGapM = s.getDouble("door_floor_gap_m");
+    p.holeMaxDepthM = s.getDouble("hole_max_depth_m");
+    p.columnMinSizeM = s.getDouble("column_min_size_m");
+    p.columnMaxSizeM = s.getDouble("column_max_size_m");
+    p.tagToleranceM = s.getDouble("tag_tolerance_m");
+    p.threads = int(s.getInt("threads"));
+    return p;
+}
+
+} // namespace scantag::structure

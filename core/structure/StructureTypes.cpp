@@ -1,0 +1,22 @@
+#include "core/structure/StructureTypes.h"
+
+namespace scantag::structure {
+
+std::size_t LabelImage::count(CellLabel l) const {
+    std::size_t n = 0;
+    for (CellLabel c : cells) n += c == l;
+    return n;
+}
+
+std::string_view toString(OpeningKind k) {
+    switch (k) {
+    case OpeningKind::Door: return "door";
+    case OpeningKind::Window: return "window";
+    case OpeningKind::Hole: return "hole";
+    }
+    return "?";
+}
+
+std::string_view toString(ColumnKind k) { return k == ColumnKind::Cylinder ? "cylinder" : "square"; }
+
+} // namespace scantag::structure

@@ -1,0 +1,223 @@
+// RFID refinement (Valero et al. §4, Table 1). A tag is matched to at most one element and an
+// element takes at most one tag, cheapest pairs first. A pair qualifies only when every
+// dimension the tag states is within tag_tolerance_m of what was measured; for an opening edge
+// that is soft (bounded by occlusion) the measured size is only a lower bound. A tag's position,
+// when the table has one, breaks ties between equally sized elements. Nothing is forced: a tag
+// without a qualifying element is reported unmatched and changes nothing.
+#include "core/structure/Stages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace scantag::structure::detail {
+
+namespace {
+
+using rfid::Element;
+using rfid::TagRecord;
+
+std::string fmt(const char* what, double from, double to) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s %.3f -> %.3f m", what, from, to);
+    return buf;
+}
+
+void append(std::string& s, const std::string& more) {
+    if (more.empty()) return;
+    if (!s.empty()) s += "; ";
+    s += more;
+}
+
+// Size cost of a dimension known to lie in [lo, hi] (lo = hi when both edges are firm): 0 inside,
+// the excess outside; < 0 means "does not qualify".
+double sizeCost(double lo, double hi, double tagValue, double tol) {
+    const double excess = tagValue < lo ? lo - tagValue : (tagValue > hi ? tagValue - hi : 0.0);
+    if (excess > tol) return -1;
+    // Inside a wide soft range any value fits; prefer pairs whose range is tight.
+    return excess + 0.05 * (hi - lo);
+}
+
+std::optional<OpeningKind> kindOf(rfid::Kind k) {
+    switch (k) {
+    case rfid::Kind::Door: case rfid::Kind::Closet: return OpeningKind::Door;
+    case rfid::Kind::Window: return OpeningKind::Window;
+    case rfid::Kind::Hole: return OpeningKind::Hole;
+    default: return std::nullopt;
+    }
+}
+
+struct Pair { double cost; std::size_t tag, elem; };
+
+template <typename CostFn>
+std::vector<Pair> greedy(std::size_t tags, std::size_t elems, CostFn cost) {
+    std::vector<Pair> all;
+    for (std::size_t t = 0; t < tags; ++t)
+        for (std::size_t e = 0; e < elems; ++e)
+            if (auto c = cost(t, e); c >= 0) all.push_back({c, t, e});
+    std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
+    std::vector<bool> tagUsed(tags, false), elemUsed(elems, false);
+    std::vector<Pair> chosen;
+    for (const Pair& p : all)
+        if (!tagUsed[p.tag] && !elemUsed[p.elem]) { tagUsed[p.tag] = elemUsed[p.elem] = true; chosen.push_back(p); }
+    return chosen;
+}
+
+double positionCost(const TagRecord& t, const Eigen::Vector3d& at) {
+    return t.position ? 0.05 * (*t.position - at).norm() : 0.0;
+}
+
+} // namespace
+
+void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p, StructureResult& out) {
+    const double tol = p.tagToleranceM;
+    std::vector<const TagRecord*> wallTags, openingTags, columnTags, planeTags;
+    for (const TagRecord& t : allTags) {
+        switch (t.element) {
+        case Element::Wall: wallTags.push_back(&t); break;
+        case Element::Opening: openingTags.push_back(&t); break;
+        case Element::Column: columnTags.push_back(&t); break;
+        case Element::Floor: case Element::Ceiling: planeTags.push_back(&t); break;
+        default: break; // furniture and moldings belong to other stages
+        }
+    }
+    // Walls: length and height.
+    auto wallPairs = greedy(wallTags.size(), out.walls.size(), [&](std::size_t ti, std::size_t wi) {
+        const TagRecord& t = *wallTags[ti];
+        const Wall& w = out.walls[wi];
+        double c = 0;
+        if (t.lengthM) { const double d = std::abs(*t.lengthM - (w.end - w.start).norm()); if (d > tol) return -1.0; c += d; }
+        if (t.heightM) { const double d = std::abs(*t.heightM - w.heightM); if (d > tol) return -1.0; c += d; }
+        const Eigen::Vector2d mid = 0.5 * (w.start + w.end);
+        return c + positionCost(t, Eigen::Vector3d(mid.x(), mid.y(), t.position ? t.position->z() : 0));
+    });
+    std::vector<bool> wallTagDone(wallTags.size(), false);
+    std::map<std::string, const TagRecord*> tagOfWall;
+    for (const Pair& pr : wallPairs) {
+        const TagRecord& t = *wallTags[pr.tag];
+        Wall& w = out.walls[pr.elem];
+        w.tag = t.epc;
+        w.taggedLengthM = t.lengthM;
+        TagOutcome o{t.epc, "wall", w.id, "matched", ""};
+        if (t.lengthM) append(o.change, fmt("length", (w.end - w.start).norm(), *t.lengthM));
+        if (t.heightM) append(o.change, fmt("height", w.heightM, *t.heightM));
+        out.tags.push_back(o);
+        wallTagDone[pr.tag] = true;
+        tagOfWall[w.id] = &t;
+    }
+    // Openings: kind (a mismatch costs, but the tag wins), width and height.
+    auto openingPairs = greedy(openingTags.size(), out.openings.size(), [&](std::size_t ti, std::size_t oi) {
+        const TagRecord& t = *openingTags[ti];
+        const Opening& o = out.openings[oi];
+        double c = 0;
+        const bool firmU = o.firmLeft && o.firmRight, firmZ = o.firmBottom && o.firmTop;
+        if (t.widthM) {
+            const double s = sizeCost(firmU ? o.widthM() : o.seenU1 - o.seenU0, o.widthM(), *t.widthM, tol);
+            if (s < 0) return -1.0;
+            c += s;
+        }
+        if (t.heightM) {
+            const double s = sizeCost(firmZ ? o.heightM() : o.seenZ1 - o.seenZ0, o.heightM(), *t.heightM, tol);
+            if (s < 0) return -1.0;
+            c += s;
+        }
+        if (auto k = kindOf(t.kind); k && *k != o.kind) c += 0.5;
+        return c + positionCost(t, o.centre);
+    });
+    std::vector<bool> openingTagDone(openingTags.size(), false);
+    for (const Pair& pr : openingPairs) {
+        const TagRecord& t = *openingTags[pr.tag];
+        Opening& o = out.openings[pr.elem];
+        TagOutcome r{t.epc, "opening", o.id, "matched", ""};
+        if (t.widthM) {
+            const double w = *t.widthM;
+            append(r.change, fmt("width", o.widthM(), w));
+            // Keep the firm edge where only one is; the centre where both or neither are.
+            if (o.firmLeft && !o.firmRight) o.u1 = o.u0 + w;
+            else if (o.firmRight && !o.firmLeft) o.u0 = o.u1 - w;
+            else { const double m = 0.5 * (o.u0 + o.u1); o.u0 = m - 0.5 * w; o.u1 = m + 0.5 * w; }
+        }
+        if (auto k = kindOf(t.kind); k && *k != o.kind) {
+            append(r.change, std::string("kind ") + std::string(toString(o.kind)) + " -> " + std::string(toString(*k)));
+            o.kind = *k;
+            if (o.kind == OpeningKind::Door) o.z0 = 0;
+        }
+        if (t.heightM) {
+            const double h = *t.heightM;
+            append(r.change, fmt("height", o.heightM(), h));
+            if (o.kind == OpeningKind::Door || (o.firmBottom && !o.firmTop)) o.z1 = o.z0 + h;
+            else if (o.firmTop && !o.firmBottom) o.z0 = o.z1 - h;
+            else { const double m = 0.5 * (o.z0 + o.z1); o.z0 = m - 0.5 * h; o.z1 = m + 0.5 * h; }
+        }
+        o.tag = t.epc;
+        for (const Wall& w : out.walls)
+            if (w.id == o.wall) {
+                const Eigen::Vector2d xy = w.start + 0.5 * (o.u0 + o.u1) * (w.end - w.start).normalized();
+                o.centre = Eigen::Vector3d(xy.x(), xy.y(), out.floor.z + 0.5 * (o.z0 + o.z1));
+            }
+        out.tags.push_back(r);
+        openingTagDone[pr.tag] = true;
+    }
+    // Columns: kind and width.
+    auto columnPairs = greedy(columnTags.size(), out.columns.size(), [&](std::size_t ti, std::size_t ci) {
+        const TagRecord& t = *columnTags[ti];
+        const Column& c = out.columns[ci];
+        double cost = 0;
+        if (t.widthM) { const double d = std::abs(*t.widthM - c.sizeM); if (d > tol) return -1.0; cost += d; }
+        const bool cyl = t.kind == rfid::Kind::Cylinder;
+        if (cyl != (c.kind == ColumnKind::Cylinder)) cost += 0.5;
+        return cost + positionCost(t, Eigen::Vector3d(c.centre.x(), c.centre.y(), t.position ? t.position->z() : 0));
+    });
+    std::vector<bool> columnTagDone(columnTags.size(), false);
+    for (const Pair& pr : columnPairs) {
+        const TagRecord& t = *columnTags[pr.tag];
+        Column& c = out.columns[pr.elem];
+        TagOutcome r{t.epc, "column", c.id, "matched", ""};
+        if (t.widthM) { append(r.change, fmt("size", c.sizeM, *t.widthM)); c.sizeM = *t.widthM; }
+        const ColumnKind k = t.kind == rfid::Kind::Cylinder ? ColumnKind::Cylinder : ColumnKind::Square;
+        if (k != c.kind) { append(r.change, std::string("kind ") + std::string(toString(c.kind)) + " -> " + std::string(toString(k))); c.kind = k; }
+        c.tag = t.epc;
+        out.tags.push_back(r);
+        columnTagDone[pr.tag] = true;
+    }
+    // Floor and ceiling: one tag each, by element; the area is compared with the polygon's.
+    double area = 0;
+    for (std::size_t i = 0; i < out.polygon.size(); ++i) {
+        const auto& a = out.polygon[i];
+        const auto& b = out.polygon[(i + 1) % out.polygon.size()];
+        area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    }
+    for (const TagRecord* t : planeTags) {
+        const bool floor = t->element == Element::Floor;
+        HorizontalPlane& plane = floor ? out.floor : out.ceiling;
+        TagOutcome r{t->epc, floor ? "floor" : "ceiling", floor ? "FLOOR" : "CEILING", "matched", ""};
+        if (!plane.tag.empty()) { r.matched.clear(); r.status = "unmatched"; r.change = "a second tag for the same plane"; }
+        else if (t->areaM2 && std::abs(*t->areaM2 - area) > 0.05 * *t->areaM2) {
+            r.matched.clear(); r.status = "unmatched";
+            char buf[96]; std::snprintf(buf, sizeof buf, "area %.2f m2 measured, tag says %.2f m2", area, *t->areaM2);
+            r.change = buf;
+        } else {
+            plane.tag = t->epc;
+            if (t->areaM2) { char buf[96]; std::snprintf(buf, sizeof buf, "area %.2f m2 measured, tag %.2f m2", area, *t->areaM2); r.change = buf; }
+        }
+        out.tags.push_back(r);
+    }
+    auto unmatched = [&](const std::vector<const TagRecord*>& tags, const std::vector<bool>& done, const char* element) {
+        for (std::size_t i = 0; i < tags.size(); ++i)
+            if (!done[i]) out.tags.push_back({tags[i]->epc, element, "", "unmatched", "no detected element within tolerance"});
+    };
+    unmatched(wallTags, wallTagDone, "wall");
+    unmatched(openingTags, openingTagDone, "opening");
+    unmatched(columnTags, columnTagDone, "column");
+    // The opening count a wall tag states, against what was found on that wall.
+    for (const auto& [wallId, t] : tagOfWall) {
+        if (!t->openings) continue;
+        const int found = int(std::count_if(out.openings.begin(), out.openings.end(), [&](const Opening& o) { return o.wall == wallId; }));
+        if (found != *t->openings)
+            out.tags.push_back({t->epc, "wall", wallId, "count-mismatch",
+                                "tag says " + std::to_string(*t->openings) + " openings, " + std::to_string(found) + " found"});
+    }
+}
+
+} // namespace scantag::structure::detail

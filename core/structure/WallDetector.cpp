@@ -1,0 +1,313 @@
+// Walls as in Valero et al. §5.1: a top-view image I of the points near the ceiling (above
+// furniture, doors and windows, so every wall shows as an unbroken line even behind a wardrobe
+// or over an open door), the room as the free region reached from the scanners, its boundary,
+// Hough lines on that boundary, corners from adjacent lines, then a least-squares vertical plane
+// per side from the points near it.
+#include "core/structure/Stages.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace scantag::structure::detail {
+
+namespace {
+
+constexpr int kMaxImageSide = 6000;
+
+struct Line2 {
+    Eigen::Vector2d n; // unit normal
+    double c = 0;      // n.p + c = 0
+    double dist(const Eigen::Vector2d& p) const { return n.dot(p) + c; }
+};
+
+std::optional<Eigen::Vector2d> intersect(const Line2& a, const Line2& b) {
+    const double det = a.n.x() * b.n.y() - a.n.y() * b.n.x();
+    if (std::abs(det) < std::sin(5.0 * M_PI / 180.0)) return std::nullopt;
+    return Eigen::Vector2d((-a.c * b.n.y() + b.c * a.n.y()) / det, (-a.n.x() * b.c + b.n.x() * a.c) / det);
+}
+
+double signedArea(const std::vector<Eigen::Vector2d>& poly) {
+    double a = 0;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const auto& p = poly[i];
+        const auto& q = poly[(i + 1) % poly.size()];
+        a += p.x() * q.y() - q.x() * p.y();
+    }
+    return 0.5 * a;
+}
+
+// Vertical plane fit to the points near a side: the mode of the signed distances first (the wall
+// face outnumbers posters, curtains and door leaves), then PCA in plan within a shrinking band.
+bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double zLo, double zHi,
+             const StructureParams& p, Line2& line, double& rms, std::size_t& count) {
+    const Eigen::Vector2d dir = (b - a).normalized();
+    const double len = (b - a).norm();
+    const double endGap = std::min(0.15, 0.2 * len); // keep the neighbouring walls' points out
+    std::vector<Eigen::Vector2d> pts;
+    std::vector<double> sd;
+    for (const auto& pf : c.positions) {
+        const Eigen::Vector3d q = pf.cast<double>() + c.origin;
+        if (q.z() < zLo || q.z() > zHi) continue;
+        const Eigen::Vector2d xy = q.head<2>();
+        const double u = dir.dot(xy - a);
+        if (u < endGap || u > len - endGap) continue;
+        const double d = line.dist(xy);
+        if (std::abs(d) > p.wallAssignM) continue;
+        pts.push_back(xy);
+        sd.push_back(d);
+    }
+    if (pts.size() < 20) return false;
+    const double bin = 0.005;
+    const int nb = int(std::ceil(2 * p.wallAssignM / bin)) + 1;
+    std::vector<int> hist(std::size_t(nb), 0);
+    for (double d : sd) ++hist[std::size_t(std::clamp(int((d + p.wallAssignM) / bin), 0, nb - 1))];
+    int bestBin = 0, bestCount = -1;
+    for (int i = 0; i < nb; ++i) {
+        const int s = hist[std::size_t(i)] + (i > 0 ? hist[std::size_t(i - 1)] : 0) + (i + 1 < nb ? hist[std::size_t(i + 1)] : 0);
+        if (s > bestCount) { bestCount = s; bestBin = i; }
+    }
+    line.c -= (bestBin + 0.5) * bin - p.wallAssignM;
+    for (double band : {2.0 * p.wallFitM, p.wallFitM, p.wallFitM}) {
+        Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+        Eigen::Matrix2d sq = Eigen::Matrix2d::Zero();
+        std::size_t n = 0;
+        for (const auto& xy : pts) {
+            if (std::abs(line.dist(xy)) > band) continue;
+            sum += xy;
+            sq += xy * xy.transpose();
+            ++n;
+        }
+        if (n < 20) return false;
+        const Eigen::Vector2d mean = sum / double(n);
+        const Eigen::Matrix2d cov = sq / double(n) - mean * mean.transpose();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+        Eigen::Vector2d normal = es.eigenvectors().col(0);
+        if (normal.dot(line.n) < 0) normal = -normal;
+        line.n = normal;
+        line.c = -normal.dot(mean);
+        rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+        count = n;
+    }
+    return true;
+}
+
+} // namespace
+
+double signedDistanceInside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+    bool inside = false;
+    double best = 1e300;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Eigen::Vector2d& a = poly[j];
+        const Eigen::Vector2d& b = poly[i];
+        if ((b.y() > p.y()) != (a.y() > p.y()) && p.x() < (a.x() - b.x()) * (p.y() - b.y()) / (a.y() - b.y()) + b.x())
+            inside = !inside;
+        const Eigen::Vector2d ab = b - a;
+        const double t = std::clamp(ab.dot(p - a) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+        best = std::min(best, (a + t * ab - p).norm());
+    }
+    return inside ? best : -best;
+}
+
+Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
+                   StructureResult& out, std::vector<TopViewIsland>& islands, const TaskContext& ctx) {
+    const double cell = p.topViewCellM;
+    const double zTop = out.ceiling.z - 0.04, zBand = out.ceiling.z - p.wallBandBelowCeilingM;
+    // Image bounds: the band points, but no further than 30 m from a scanner (stray far returns).
+    Eigen::AlignedBox2d box;
+    for (const auto& s : scanners) box.extend(s.head<2>());
+    const Eigen::AlignedBox2d limit(box.min() - Eigen::Vector2d(30, 30), box.max() + Eigen::Vector2d(30, 30));
+    Eigen::AlignedBox2d bounds;
+    for (const auto& pf : c.positions) {
+        const Eigen::Vector3d q = pf.cast<double>() + c.origin;
+        if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+        bounds.extend(q.head<2>());
+    }
+    if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
+    bounds.extend(box);
+    const Eigen::Vector2d o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
+    const int cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
+    const int rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+    if (cols > kMaxImageSide || rows > kMaxImageSide)
+        return makeError(ErrorCode::Degenerate, "structure: walls: the top view would be " + std::to_string(cols) + " x " +
+                                                    std::to_string(rows) + " pixels; raise top_view_cell_m");
+    auto toPix = [&](const Eigen::Vector2d& xy) { return cv::Point(int((xy.x() - o.x()) / cell), int((xy.y() - o.y()) / cell)); };
+    auto toWorld = [&](double px, double py) { return Eigen::Vector2d(o.x() + (px + 0.5) * cell, o.y() + (py + 0.5) * cell); };
+
+    cv::Mat count(rows, cols, CV_16U, cv::Scalar(0));
+    for (const auto& pf : c.positions) {
+        const Eigen::Vector3d q = pf.cast<double>() + c.origin;
+        if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+        const cv::Point px = toPix(q.head<2>());
+        auto& v = count.at<std::uint16_t>(px.y, px.x);
+        if (v < 65535) ++v;
+    }
+    // A wall column holds many voxels over the band; a stray return one or two.
+    cv::Mat occupied = count >= 3;
+    cv::morphologyEx(occupied, occupied, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: walls cancelled");
+
+    // The room: free pixels reachable from the scanners.
+    cv::Mat room(rows + 2, cols + 2, CV_8U, cv::Scalar(0));
+    cv::Mat freeMask;
+    cv::bitwise_not(occupied, freeMask);
+    bool seeded = false;
+    for (const auto& s : scanners) {
+        const cv::Point px = toPix(s.head<2>());
+        if (px.x < 0 || px.y < 0 || px.x >= cols || px.y >= rows || !freeMask.at<std::uint8_t>(px.y, px.x)) continue;
+        if (room.at<std::uint8_t>(px.y + 1, px.x + 1)) continue;
+        cv::Mat fillMask;
+        cv::copyMakeBorder(occupied, fillMask, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+        cv::Mat scratch = freeMask.clone();
+        cv::floodFill(scratch, fillMask, px, cv::Scalar(128), nullptr, 0, 0, 4 | cv::FLOODFILL_MASK_ONLY | (1 << 8));
+        cv::Mat reached = fillMask == 1;
+        room |= reached;
+        seeded = true;
+    }
+    if (!seeded) return makeError(ErrorCode::Degenerate, "structure: walls: every scanner stands on an occupied top-view pixel");
+    cv::Mat interior = room(cv::Rect(1, 1, cols, rows)).clone();
+    if (cv::countNonZero(interior.row(0)) || cv::countNonZero(interior.row(rows - 1)) || cv::countNonZero(interior.col(0)) ||
+        cv::countNonZero(interior.col(cols - 1)))
+        return makeError(ErrorCode::Degenerate,
+                         "structure: walls: the region around the scanners is not closed by walls near the ceiling");
+
+    std::vector<std::vector<cv::Point>> contours;
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(interior, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    int outer = -1;
+    double outerArea = 0;
+    for (int i = 0; i < int(contours.size()); ++i)
+        if (hierarchy[std::size_t(i)][3] < 0 && cv::contourArea(contours[std::size_t(i)]) > outerArea) {
+            outerArea = cv::contourArea(contours[std::size_t(i)]);
+            outer = i;
+        }
+    if (outer < 0 || outerArea * cell * cell < 1.0)
+        return makeError(ErrorCode::Degenerate, "structure: walls: the room region is smaller than 1 m2");
+    // Islands (holes of the room region) are column candidates.
+    for (int ch = hierarchy[std::size_t(outer)][2]; ch >= 0; ch = hierarchy[std::size_t(ch)][0]) {
+        TopViewIsland isl;
+        for (const auto& q : contours[std::size_t(ch)]) isl.outline.push_back(toWorld(q.x, q.y));
+        islands.push_back(std::move(isl));
+    }
+
+    // Hough lines on the boundary; collinear duplicates merged (the strongest is kept).
+    const auto& contour = contours[std::size_t(outer)];
+    cv::Mat edge(rows, cols, CV_8U, cv::Scalar(0));
+    for (const auto& q : contour) edge.at<std::uint8_t>(q) = 255;
+    std::vector<cv::Vec3f> hough;
+    const int minVotes = std::max(10, int(0.6 * p.minWallLengthM / cell));
+    cv::HoughLines(edge, hough, 1.0, CV_PI / 720.0, minVotes);
+    std::vector<Line2> lines;
+    for (const auto& h : hough) {
+        const double rho = h[0], th = h[1];
+        Line2 l;
+        l.n = Eigen::Vector2d(std::cos(th), std::sin(th));
+        // rho is in pixels from the image origin at pixel corners; world = o + (px + 0.5) * cell.
+        l.c = -(rho * cell + l.n.dot(o) + 0.5 * cell * (l.n.x() + l.n.y()));
+        bool dup = false;
+        for (const auto& m : lines) {
+            const double cosA = std::abs(m.n.dot(l.n));
+            if (cosA > std::cos(3.0 * M_PI / 180.0)) {
+                const double sign = m.n.dot(l.n) > 0 ? 1 : -1;
+                if (std::abs(m.c - sign * l.c) < 0.1) { dup = true; break; }
+            }
+        }
+        if (!dup) lines.push_back(l);
+        if (lines.size() >= 64) break;
+    }
+    if (lines.size() < 3) return makeError(ErrorCode::Degenerate, "structure: walls: fewer than 3 wall lines in the top view");
+
+    // Walk the boundary: each pixel goes to the strongest line (lines are in vote order) within
+    // 2 px, so a weak line crossing a wall at a shallow angle cannot cut it in pieces; runs of
+    // pixels on one line give the sides.
+    std::vector<int> label(contour.size(), -1);
+    for (std::size_t i = 0; i < contour.size(); ++i) {
+        const Eigen::Vector2d w = toWorld(contour[i].x, contour[i].y);
+        for (std::size_t k = 0; k < lines.size(); ++k)
+            if (std::abs(lines[k].dist(w)) <= 2 * cell) { label[i] = int(k); break; }
+    }
+    struct Run { int line; std::size_t len; };
+    std::vector<Run> runs;
+    for (int l : label) {
+        if (l < 0) continue;
+        if (!runs.empty() && runs.back().line == l) ++runs.back().len;
+        else runs.push_back({l, 1});
+    }
+    if (runs.size() > 1 && runs.front().line == runs.back().line) { runs.front().len += runs.back().len; runs.pop_back(); }
+    const std::size_t minRun = std::size_t(std::max(3.0, 0.5 * p.minWallLengthM / cell));
+    // Consecutive runs on the same or a nearly parallel, nearby line are one side.
+    auto sameSide = [&](int a, int b) {
+        if (a == b) return true;
+        const Line2& la = lines[std::size_t(a)];
+        const Line2& lb = lines[std::size_t(b)];
+        const double cosA = la.n.dot(lb.n);
+        return std::abs(cosA) > std::cos(5.0 * M_PI / 180.0) && std::abs(la.c - (cosA > 0 ? 1 : -1) * lb.c) < 0.1;
+    };
+    std::vector<int> sides;
+    for (const Run& r : runs)
+        if (r.len >= minRun && (sides.empty() || !sameSide(sides.back(), r.line))) sides.push_back(r.line);
+    while (sides.size() > 1 && sameSide(sides.front(), sides.back())) sides.pop_back();
+    if (sides.size() < 3) return makeError(ErrorCode::Degenerate, "structure: walls: the room boundary has fewer than 3 sides");
+
+    // Corners of the coarse polygon, then a plane fit per side, then the final corners.
+    auto cornersOf = [&](const std::vector<Line2>& ls) -> std::optional<std::vector<Eigen::Vector2d>> {
+        std::vector<Eigen::Vector2d> poly;
+        for (std::size_t i = 0; i < ls.size(); ++i) {
+            auto x = intersect(ls[(i + ls.size() - 1) % ls.size()], ls[i]);
+            if (!x) return std::nullopt;
+            poly.push_back(*x);
+        }
+        return poly;
+    };
+    std::vector<Line2> sideLines;
+    for (int s : sides) sideLines.push_back(lines[std::size_t(s)]);
+    auto coarse = cornersOf(sideLines);
+    if (!coarse) return makeError(ErrorCode::Degenerate, "structure: walls: two adjacent wall lines are parallel");
+    // Orient normals into the room: the room's interior lies on the positive side.
+    const bool ccw = signedArea(*coarse) > 0;
+    if (!ccw) {
+        std::reverse(sideLines.begin(), sideLines.end());
+        coarse = cornersOf(sideLines);
+    }
+    const std::size_t n = sideLines.size();
+    std::vector<double> rms(n, 0);
+    std::vector<std::size_t> counts(n, 0);
+    const double zLo = out.floor.z + 0.05, zHi = out.ceiling.z - 0.05;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: walls cancelled");
+        const Eigen::Vector2d a = (*coarse)[i], b = (*coarse)[(i + 1) % n];
+        Line2& l = sideLines[i];
+        const Eigen::Vector2d e = (b - a).normalized();
+        l.n = Eigen::Vector2d(-e.y(), e.x());
+        l.c = -l.n.dot(a);
+        if (!fitSide(c, a, b, zLo, zHi, p, l, rms[i], counts[i]))
+            return makeError(ErrorCode::Degenerate, "structure: walls: side " + std::to_string(i + 1) + " has too few points to fit");
+        ctx.report(double(i + 1) / double(n));
+    }
+    auto fine = cornersOf(sideLines);
+    if (!fine) return makeError(ErrorCode::Degenerate, "structure: walls: two adjacent fitted walls are parallel");
+    out.polygon = *fine;
+    out.walls.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        Wall w;
+        w.id = "W" + std::to_string(i + 1);
+        w.start = out.polygon[i];
+        w.end = out.polygon[(i + 1) % n];
+        const Eigen::Vector2d e = (w.end - w.start).normalized();
+        const Eigen::Vector2d inward(-e.y(), e.x());
+        w.plane = Eigen::Vector4d(inward.x(), inward.y(), 0, -inward.dot(w.start));
+        w.heightM = out.ceiling.z - out.floor.z;
+        w.rmsM = rms[i];
+        w.points = counts[i];
+        if ((w.end - w.start).norm() < p.minWallLengthM)
+            return makeError(ErrorCode::Degenerate, "structure: walls: wall " + w.id + " is shorter than min_wall_length_m");
+        out.walls.push_back(w);
+    }
+    return {};
+}
+
+} // namespace scantag::structure::detail

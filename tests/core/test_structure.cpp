@@ -1,0 +1,240 @@
+// Structure detection on simulated furnished rooms (rect, L, skew) against their ground truth,
+// before and after RFID refinement; plus cancel and degenerate input.
+#include "test_structure_common.h"
+
+#include <cmath>
+#include <stop_token>
+
+namespace scantag::structure {
+namespace {
+
+using testing::room;
+using sim::RoomLayout;
+
+struct Case { RoomLayout layout; std::uint64_t seed; };
+
+class StructureOnRoom : public ::testing::TestWithParam<Case> {};
+
+const StructureResult& detected(const Case& c, bool withTags) {
+    static std::map<std::tuple<int, std::uint64_t, bool>, StructureResult> cache;
+    const auto key = std::make_tuple(int(c.layout), c.seed, withTags);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    const auto& r = room(c.layout, c.seed);
+    std::vector<rfid::TagRecord> none;
+    auto res = detectStructure(r.scans, StructureParams{}, withTags ? std::span<const rfid::TagRecord>(r.tags)
+                                                                    : std::span<const rfid::TagRecord>(none));
+    if (!res) throw std::runtime_error(res.error().describe());
+    return cache.emplace(key, std::move(res).value()).first->second;
+}
+
+TEST_P(StructureOnRoom, FloorAndCeilingWithinOneCentimetre) {
+    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& r = detected(GetParam(), false);
+    EXPECT_NEAR(r.floor.z, truth.floorZ, 0.01);
+    EXPECT_NEAR(r.ceiling.z, truth.ceilingZ, 0.01);
+    EXPECT_GT(r.floor.normal.z(), std::cos(0.5 * M_PI / 180));
+}
+
+TEST_P(StructureOnRoom, EveryWallFoundNoFalseWall) {
+    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& r = detected(GetParam(), false);
+    ASSERT_EQ(r.walls.size(), truth.walls.size());
+    for (const auto& tw : truth.walls) {
+        const Wall* w = testing::matchWall(r, tw);
+        ASSERT_NE(w, nullptr) << tw.id;
+        EXPECT_LT(testing::angleDeg(w->plane.head<2>(), tw.plane.head<2>()), 0.5) << tw.id;
+        // Plane offset: the true wall's ends against the fitted plane.
+        for (const Eigen::Vector2d& e : {tw.start, tw.end})
+            EXPECT_LT(std::abs(w->plane.head<2>().dot(e) + w->plane.w()), 0.01) << tw.id;
+        // Endpoints (corners, including the non-orthogonal ones).
+        EXPECT_LT((w->start - tw.start).norm(), 0.03) << tw.id;
+        EXPECT_LT((w->end - tw.end).norm(), 0.03) << tw.id;
+        EXPECT_LT(w->rmsM, 0.006) << tw.id;
+    }
+}
+
+TEST_P(StructureOnRoom, OpeningsFoundWithTheirKindNoFalseOnes) {
+    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& r = detected(GetParam(), false);
+    EXPECT_EQ(r.openings.size(), truth.openings.size());
+    for (const auto& to : truth.openings) {
+        const Opening* o = testing::matchOpening(r, to);
+        ASSERT_NE(o, nullptr) << to.id;
+        EXPECT_EQ(o->kind, testing::kindOf(to.type)) << to.id;
+        // Edges bounded by wall surface are measured; edges behind a curtain are only bounds.
+        const bool firmU = o->firmLeft && o->firmRight, firmZ = o->firmBottom && o->firmTop;
+        if (firmU) EXPECT_NEAR(o->widthM(), to.widthM, 0.03) << to.id;
+        else EXPECT_LT(o->widthM(), to.widthM + 0.3) << to.id;
+        if (firmZ) EXPECT_NEAR(o->heightM(), to.heightM, 0.03) << to.id;
+        if (firmU && firmZ) EXPECT_LT((o->centre - to.centre).norm(), 0.03) << to.id;
+    }
+}
+
+TEST_P(StructureOnRoom, TagsSnapOpeningsToTheirSizeAndGiveEpcs) {
+    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& r = detected(GetParam(), true);
+    ASSERT_EQ(r.openings.size(), truth.openings.size());
+    for (const auto& to : truth.openings) {
+        const Opening* o = testing::matchOpening(r, to);
+        ASSERT_NE(o, nullptr) << to.id;
+        EXPECT_EQ(o->tag, to.tag) << to.id;
+        EXPECT_EQ(o->kind, testing::kindOf(to.type)) << to.id;
+        EXPECT_NEAR(o->widthM(), to.widthM, 0.01) << to.id;
+        EXPECT_NEAR(o->heightM(), to.heightM, 0.01) << to.id;
+        EXPECT_NEAR(o->z0, to.sillM, 0.01) << to.id;
+        EXPECT_LT((o->centre - to.centre).norm(), 0.02) << to.id;
+    }
+    for (const auto& tw : truth.walls) {
+        const Wall* w = testing::matchWall(r, tw);
+        ASSERT_NE(w, nullptr);
+        EXPECT_EQ(w->tag, tw.tag) << tw.id;
+    }
+    EXPECT_EQ(r.floor.tag, truth.floorTag);
+    EXPECT_EQ(r.ceiling.tag, truth.ceilingTag);
+    for (const auto& t : r.tags) {
+        EXPECT_NE(t.status, "count-mismatch") << t.epc << " " << t.change;
+        if (t.element == "wall" || t.element == "opening" || t.element == "column")
+            EXPECT_EQ(t.status, "matched") << t.element << " " << t.epc << " " << t.change;
+    }
+}
+
+TEST_P(StructureOnRoom, FreeStandingColumns) {
+    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& r = detected(GetParam(), false);
+    std::size_t expected = 0;
+    for (const auto& f : truth.furniture) {
+        if (f.type != "column") continue;
+        ++expected;
+        const Column* best = nullptr;
+        for (const Column& c : r.columns)
+            if ((c.centre - f.centre.head<2>()).norm() < 0.1) best = &c;
+        ASSERT_NE(best, nullptr) << f.id;
+        EXPECT_EQ(std::string(toString(best->kind)), f.kind) << f.id;
+        EXPECT_LT((best->centre - f.centre.head<2>()).norm(), 0.02) << f.id;
+        EXPECT_NEAR(best->sizeM, f.dimsM.x(), 0.02) << f.id;
+    }
+    EXPECT_EQ(r.columns.size(), expected);
+}
+
+TEST_P(StructureOnRoom, PointUseMarksStructureAndOutside) {
+    const auto& r = detected(GetParam(), false);
+    ASSERT_EQ(r.use.size(), r.cloud.size());
+    std::map<PointUse, std::size_t> n;
+    for (PointUse u : r.use) ++n[u];
+    EXPECT_GT(n[PointUse::Floor], 1000u);
+    EXPECT_GT(n[PointUse::Ceiling], 1000u);
+    EXPECT_GT(n[PointUse::Wall], 1000u);
+    EXPECT_GT(n[PointUse::Free], 1000u); // the furniture is left for the next stage
+    EXPECT_GT(n[PointUse::Outside], 100u); // corridor and outdoors seen through openings
+}
+
+INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
+                         ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
+                                           Case{RoomLayout::Skewed, 3}),
+                         [](const auto& info) { return std::string(sim::toString(info.param.layout)) == "L" ? std::string("L")
+                                                    : std::string(sim::toString(info.param.layout)); });
+
+TEST(Structure, CancelBeforeStartAndMidway) {
+    const auto& r = room(RoomLayout::Rectangular, 1);
+    std::stop_source src;
+    src.request_stop();
+    TaskContext ctx;
+    ctx.stop = src.get_token();
+    auto res = detectStructure(r.scans, StructureParams{}, {}, ctx);
+    ASSERT_FALSE(res);
+    EXPECT_EQ(res.error().code, ErrorCode::Cancelled);
+
+    std::stop_source mid;
+    TaskContext ctx2;
+    ctx2.stop = mid.get_token();
+    double last = 0;
+    ctx2.progress = [&](double f) { last = f; if (f >= 0.5) mid.request_stop(); };
+    auto res2 = detectStructure(r.scans, StructureParams{}, {}, ctx2);
+    ASSERT_FALSE(res2);
+    EXPECT_EQ(res2.error().code, ErrorCode::Cancelled);
+    EXPECT_LT(last, 1.0);
+}
+
+TEST(Structure, ProgressIsMonotoneAndReachesOne) {
+    const auto& r = room(RoomLayout::Rectangular, 1);
+    TaskContext ctx;
+    std::vector<double> seen;
+    ctx.progress = [&](double f) { seen.push_back(f); };
+    auto res = detectStructure(r.scans, StructureParams{}, {}, ctx);
+    ASSERT_TRUE(res) << res.error().describe();
+    ASSERT_FALSE(seen.empty());
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1] - 1e-12);
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+}
+
+TEST(Structure, EmptyInputIsAClearError) {
+    auto none = detectStructure(std::span<const Scan>{}, StructureParams{}, {});
+    ASSERT_FALSE(none);
+    EXPECT_EQ(none.error().code, ErrorCode::Degenerate);
+    EXPECT_NE(none.error().message.find("no scans"), std::string::npos);
+    std::vector<Scan> empty(2);
+    auto e = detectStructure(empty, StructureParams{}, {});
+    ASSERT_FALSE(e);
+    EXPECT_EQ(e.error().code, ErrorCode::Degenerate);
+    EXPECT_NE(e.error().message.find("no points"), std::string::npos) << e.error().message;
+}
+
+Scan gridScan(const std::function<bool(double, double, double)>& keep, double extent, double step) {
+    Scan s;
+    s.scannerOrigin = Eigen::Vector3d(0, 0, 1.5);
+    for (double x = -extent; x <= extent; x += step)
+        for (double y = -extent; y <= extent; y += step)
+            for (double z : {0.0, 2.7})
+                if (keep(x, y, z)) s.cloud.positions.emplace_back(float(x), float(y), float(z));
+    return s;
+}
+
+TEST(Structure, NoCeilingOrNoWallsIsAClearError) {
+    // One horizontal plane: no storey.
+    std::vector<Scan> floorOnly{gridScan([](double, double, double z) { return z == 0.0; }, 3, 0.02)};
+    auto a = detectStructure(floorOnly, StructureParams{}, {});
+    ASSERT_FALSE(a);
+    EXPECT_EQ(a.error().code, ErrorCode::Degenerate);
+    EXPECT_NE(a.error().message.find("floor and ceiling"), std::string::npos) << a.error().message;
+    // Floor and ceiling, no walls: the top view never closes.
+    std::vector<Scan> slabs{gridScan([](double, double, double) { return true; }, 3, 0.02)};
+    auto b = detectStructure(slabs, StructureParams{}, {});
+    ASSERT_FALSE(b);
+    EXPECT_EQ(b.error().code, ErrorCode::Degenerate);
+    EXPECT_NE(b.error().message.find("walls"), std::string::npos) << b.error().message;
+}
+
+TEST(Structure, UnmatchedTagsAreReportedNotForced) {
+    const auto& r = room(RoomLayout::Rectangular, 1);
+    std::vector<rfid::TagRecord> tags = r.tags;
+    rfid::TagRecord bogus;
+    bogus.epc = "30340000000000000000beef";
+    bogus.element = rfid::Element::Opening;
+    bogus.kind = rfid::Kind::Window;
+    bogus.widthM = 3.9;
+    bogus.heightM = 0.2;
+    tags.push_back(bogus);
+    auto res = detectStructure(r.scans, StructureParams{}, tags);
+    ASSERT_TRUE(res) << res.error().describe();
+    bool reported = false;
+    for (const auto& t : res->tags)
+        if (t.epc == bogus.epc) { reported = true; EXPECT_EQ(t.status, "unmatched"); EXPECT_TRUE(t.matched.empty()); }
+    EXPECT_TRUE(reported);
+    for (const auto& o : res->openings) EXPECT_NE(o.tag, bogus.epc);
+}
+
+TEST(Structure, ParameterSetDefaultsMatchTheStruct) {
+    const ParameterSet set = structureParameters();
+    const StructureParams fromSet = StructureParams::from(set), plain;
+    EXPECT_EQ(fromSet.voxelSizeM, plain.voxelSizeM);
+    EXPECT_EQ(fromSet.wallBandBelowCeilingM, plain.wallBandBelowCeilingM);
+    EXPECT_EQ(fromSet.tagToleranceM, plain.tagToleranceM);
+    EXPECT_EQ(fromSet.threads, plain.threads);
+    ParameterSet bad("other", {});
+    auto res = detectStructure(std::span<const Scan>{}, bad, {});
+    ASSERT_FALSE(res);
+    EXPECT_EQ(res.error().code, ErrorCode::InvalidArgument);
+}
+
+} // namespace
+} // namespace scantag::structure

@@ -1,0 +1,83 @@
+#pragma once
+// Shared by the structure tests: simulated rooms with known truth, scanned once per process, with
+// the scans placed at their true poses (registration is another stage's job).
+#include "core/rfid/TagTableCsv.h"
+#include "core/sim/SceneGenerator.h"
+#include "core/sim/ScanSimulator.h"
+#include "core/sim/SimulationOutputs.h"
+#include "core/structure/StructureDetector.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <tuple>
+
+namespace scantag::structure::testing {
+
+struct Room {
+    sim::SceneSpec scene;
+    std::vector<Scan> scans;
+    std::vector<rfid::TagRecord> tags; // the room's tags.csv, through the canonical reader
+};
+
+inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepDeg = 0.2) {
+    static std::map<std::tuple<int, std::uint64_t, double>, Room> cache;
+    const auto key = std::make_tuple(int(layout), seed, stepDeg);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    Room r;
+    sim::SceneOptions o;
+    o.seed = seed;
+    o.layout = layout;
+    auto scene = sim::makeScene(o);
+    if (!scene) throw std::runtime_error(scene.error().describe());
+    r.scene = std::move(scene).value();
+    sim::ScanOptions so;
+    so.stepDeg = stepDeg;
+    so.rangeNoiseM = 0.003;
+    auto scans = sim::simulateScans(r.scene, so);
+    if (!scans) throw std::runtime_error(scans.error().describe());
+    r.scans = std::move(scans).value();
+    for (std::size_t k = 0; k < r.scans.size(); ++k) r.scans[k].worldFromScan = r.scene.scanners[k].worldFromScan;
+    auto tags = rfid::parseTagTable(sim::tagsCsv(r.scene), "tags.csv");
+    if (!tags) throw std::runtime_error(tags.error().describe());
+    r.tags = std::move(tags).value();
+    return cache.emplace(key, std::move(r)).first->second;
+}
+
+inline double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+// The detected wall that lies on the same line as the true one (same facing, close), or null.
+inline const Wall* matchWall(const StructureResult& r, const sim::WallSpec& truth) {
+    const Eigen::Vector2d n = truth.plane.head<2>();
+    const Eigen::Vector2d mid = 0.5 * (truth.start + truth.end);
+    const Wall* best = nullptr;
+    double bestD = 0.25;
+    for (const Wall& w : r.walls) {
+        if (angleDeg(w.plane.head<2>(), n) > 5) continue;
+        const double d = std::abs(w.plane.head<2>().dot(mid) + w.plane.w());
+        const double u = (mid - w.start).dot((w.end - w.start).normalized());
+        if (u < 0 || u > (w.end - w.start).norm()) continue;
+        if (d < bestD) { bestD = d; best = &w; }
+    }
+    return best;
+}
+
+inline const Opening* matchOpening(const StructureResult& r, const sim::OpeningSpec& truth) {
+    const Opening* best = nullptr;
+    double bestD = 0.6;
+    for (const Opening& o : r.openings) {
+        const double d = (o.centre - truth.centre).head<2>().norm();
+        if (d < bestD) { bestD = d; best = &o; }
+    }
+    return best;
+}
+
+inline OpeningKind kindOf(sim::OpeningType t) {
+    return t == sim::OpeningType::Door ? OpeningKind::Door : t == sim::OpeningType::Window ? OpeningKind::Window : OpeningKind::Hole;
+}
+
+} // namespace scantag::structure::testing

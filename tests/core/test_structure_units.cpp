@@ -1,0 +1,166 @@
+// Unit tests of the structure stages that need no simulated room: the voxel grid, the outlier
+// filter and the model.json "structure" section.
+#include "core/model/Model.h"
+#include "core/structure/Preprocess.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace scantag::structure {
+namespace {
+
+TEST(VoxelMerge, CentroidsPerVoxelAcrossScansWithPoses) {
+    Scan a, b;
+    a.cloud.positions = {{0.001f, 0.001f, 0.001f}, {0.009f, 0.009f, 0.009f}, {0.5f, 0.5f, 0.5f}};
+    // b's local frame is shifted by +1 m in x: its point lands in a's first voxel.
+    b.worldFromScan.translation() = Eigen::Vector3d(1, 0, 0);
+    b.cloud.positions = {{-0.995f, 0.005f, 0.005f}};
+    std::vector<Scan> scans{a, b};
+    auto m = voxelMerge(scans, 0.02, 2, {});
+    ASSERT_TRUE(m) << m.error().describe();
+    ASSERT_EQ(m->cloud.size(), 2u);
+    EXPECT_EQ(m->inputPoints, 4u);
+    bool sawShared = false;
+    for (std::size_t i = 0; i < m->cloud.size(); ++i) {
+        const Eigen::Vector3d p = m->cloud.pointD(i);
+        if (p.x() < 0.1) {
+            sawShared = true;
+            EXPECT_NEAR(p.x(), (0.001 + 0.009 + 0.005) / 3, 1e-6);
+            EXPECT_NEAR(p.z(), (0.001 + 0.009 + 0.005) / 3, 1e-6);
+            EXPECT_EQ(m->scanMask[i], 3u);
+        } else {
+            EXPECT_EQ(m->scanMask[i], 1u);
+        }
+    }
+    EXPECT_TRUE(sawShared);
+}
+
+TEST(VoxelMerge, SameResultForAnyThreadCountAndDropsNonFinite) {
+    Scan s;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-3, 3);
+    for (int i = 0; i < 200000; ++i) s.cloud.positions.emplace_back(u(rng), u(rng), u(rng) * 0.1f);
+    s.cloud.positions.emplace_back(std::nanf(""), 0.f, 0.f);
+    std::vector<Scan> scans{s};
+    auto one = voxelMerge(scans, 0.05, 1, {});
+    auto two = voxelMerge(scans, 0.05, 2, {});
+    ASSERT_TRUE(one && two);
+    EXPECT_EQ(one->droppedNonFinite, 1u);
+    ASSERT_EQ(one->cloud.size(), two->cloud.size());
+    // Order may differ by thread count; the sets of centroids must not.
+    auto sorted = [](const Cloud& c) {
+        std::vector<std::array<float, 3>> v;
+        for (const auto& p : c.positions) v.push_back({p.x(), p.y(), p.z()});
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    const auto a = sorted(one->cloud), b = sorted(two->cloud);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(a[i][std::size_t(k)], b[i][std::size_t(k)], 1e-6f);
+    // 6 x 6 x 0.6 m at 5 cm: at most 120 * 120 * 12 voxels, nearly all hit by 200k points.
+    EXPECT_LE(one->cloud.size(), 120u * 120u * 12u);
+    EXPECT_GT(one->cloud.size(), 100000u);
+}
+
+TEST(VoxelMerge, RejectsBadArguments) {
+    std::vector<Scan> scans(33);
+    for (auto& s : scans) s.cloud.positions = {{0, 0, 0}};
+    auto many = voxelMerge(scans, 0.02, 2, {});
+    ASSERT_FALSE(many);
+    EXPECT_EQ(many.error().code, ErrorCode::InvalidArgument);
+    scans.resize(1);
+    auto zero = voxelMerge(scans, 0.0, 2, {});
+    ASSERT_FALSE(zero);
+    EXPECT_EQ(zero.error().code, ErrorCode::InvalidArgument);
+}
+
+TEST(StatisticalOutliers, DropsIsolatedPointsKeepsThePlane) {
+    Cloud c;
+    for (int i = 0; i < 100; ++i)
+        for (int j = 0; j < 100; ++j) c.positions.emplace_back(i * 0.02f, j * 0.02f, 0.f);
+    c.positions.emplace_back(1.f, 1.f, 1.f);
+    c.positions.emplace_back(-3.f, 0.f, 0.f);
+    auto keep = statisticalInliers(c, 8, 3.0, 2, {});
+    ASSERT_TRUE(keep);
+    EXPECT_EQ((*keep)[c.size() - 1], 0);
+    EXPECT_EQ((*keep)[c.size() - 2], 0);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i + 2 < c.size(); ++i) kept += (*keep)[i];
+    EXPECT_GT(kept, 9900u);
+}
+
+TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
+    model::Model m;
+    m.scans.push_back({"s0", "s0.ply", 10, Eigen::Isometry3d::Identity()});
+    model::StructureSection s;
+    s.floor.z = 0.001;
+    s.ceiling.z = 2.7;
+    s.ceiling.tag = "30340000000000000000000a";
+    s.polygon = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+    Wall w;
+    w.id = "W1";
+    w.start = {0, 0};
+    w.end = {4, 0};
+    w.plane = {0, 1, 0, 0};
+    w.heightM = 2.7;
+    w.tag = "303400000000000000000001";
+    s.walls.push_back(w);
+    s.labelImages["W1"] = "structure/W1.png";
+    Opening o;
+    o.id = "O1";
+    o.wall = "W1";
+    o.kind = OpeningKind::Window;
+    o.u0 = 1;
+    o.u1 = 2.2;
+    o.z0 = 0.9;
+    o.z1 = 2.1;
+    o.firmLeft = false;
+    o.centre = {1.6, 0, 1.5};
+    s.openings.push_back(o);
+    Column c;
+    c.id = "C1";
+    c.kind = ColumnKind::Square;
+    c.centre = {2, 1.5};
+    c.sizeM = 0.35;
+    s.columns.push_back(c);
+    s.tags.push_back({"303400000000000000000001", "wall", "W1", "matched", "length 4.001 -> 4.000 m"});
+    m.structure = s;
+    auto back = model::fromJson(model::toJson(m), "mem");
+    ASSERT_TRUE(back) << back.error().describe();
+    ASSERT_TRUE(back->structure);
+    const auto& r = *back->structure;
+    EXPECT_TRUE(back->problems.empty());
+    EXPECT_DOUBLE_EQ(r.floor.z, 0.001);
+    EXPECT_EQ(r.ceiling.tag, s.ceiling.tag);
+    ASSERT_EQ(r.walls.size(), 1u);
+    EXPECT_EQ(r.walls[0].tag, w.tag);
+    EXPECT_EQ(r.labelImages.at("W1"), "structure/W1.png");
+    ASSERT_EQ(r.openings.size(), 1u);
+    EXPECT_EQ(r.openings[0].kind, OpeningKind::Window);
+    EXPECT_DOUBLE_EQ(r.openings[0].u0, 1);
+    EXPECT_DOUBLE_EQ(r.openings[0].z1, 2.1);
+    EXPECT_FALSE(r.openings[0].firmLeft);
+    EXPECT_TRUE(r.openings[0].tag.empty());
+    ASSERT_EQ(r.columns.size(), 1u);
+    EXPECT_EQ(r.columns[0].kind, ColumnKind::Square);
+    ASSERT_EQ(r.tags.size(), 1u);
+    EXPECT_EQ(r.tags[0].change, "length 4.001 -> 4.000 m");
+
+    // A broken opening and a broken column are skipped and reported; the rest survives.
+    std::string text = model::toJson(m);
+    const auto at = text.find("\"window\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 8, "\"skylight\"");
+    auto tolerant = model::fromJson(text, "mem");
+    ASSERT_TRUE(tolerant);
+    ASSERT_TRUE(tolerant->structure);
+    EXPECT_TRUE(tolerant->structure->openings.empty());
+    EXPECT_EQ(tolerant->structure->walls.size(), 1u);
+    ASSERT_EQ(tolerant->problems.size(), 1u);
+    EXPECT_NE(tolerant->problems[0].message.find("structure.openings[0]"), std::string::npos) << tolerant->problems[0].message;
+    EXPECT_NE(tolerant->problems[0].message.find("skylight"), std::string::npos);
+}
+
+} // namespace
+} // namespace scantag::structure
