@@ -11,6 +11,13 @@ namespace CLI {
 class App;
 }
 
+namespace scantag {
+struct Scan;
+struct TaskContext;
+namespace model { struct Model; }
+namespace rfid { struct TagRecord; }
+} // namespace scantag
+
 namespace scantag::cli {
 
 int runInfo(const std::vector<std::string>& files);
@@ -21,8 +28,16 @@ struct RunOptions {
     std::optional<std::string> tags;
     std::optional<std::string> project;
     std::string outDir;
+    bool detect = false;               // run the structure stage
+    std::vector<std::string> params;   // structure parameters, name=value
 };
 int runPipeline(const RunOptions& options);
+
+// `run --detect` (DetectStage.cpp): structure detection into model.structure, label PNGs into
+// OUT/structure/. Returns 0, or 1 after printing the error.
+int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
+                   const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
+                   const TaskContext& ctx);
 
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);

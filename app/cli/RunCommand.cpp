@@ -71,12 +71,16 @@ int runPipeline(const RunOptions& opt) {
         model.registration = summary;
     }
 
+    std::vector<rfid::TagRecord> tags;
     if (opt.tags) {
-        // Checked and counted only: no stage matches tags to geometry in this version.
-        auto tags = rfid::readTagTable(*opt.tags);
-        if (!tags) { printError(tags.error().describe()); return 1; }
-        std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
+        auto read = rfid::readTagTable(*opt.tags);
+        if (!read) { printError(read.error().describe()); return 1; }
+        tags = std::move(read).value();
+        if (!opt.detect) std::cerr << "tags: " << tags.size() << " read from " << *opt.tags << "; none matched (no --detect)\n";
     }
+    if (!opt.params.empty() && !opt.detect) { printError("scantag-cli run: --param needs --detect"); return 1; }
+    if (opt.detect)
+        if (int rc = runDetectStage(scans, tags, opt.params, opt.outDir, model, ctx); rc != 0) return rc;
 
     std::error_code ec;
     std::filesystem::create_directories(opt.outDir, ec);

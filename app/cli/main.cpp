@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     runCmd->add_option("--tags", run.tags, "RFID tag table CSV (canonical header)");
     runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
+    runCmd->add_flag("--detect", run.detect, "Detect floor, ceiling, walls, openings and columns (refined by --tags)");
+    runCmd->add_option("--param", run.params, "Structure parameter name=value, repeatable (see docs/formats/model-json.md)");
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc
 

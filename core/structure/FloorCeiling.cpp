@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace scantag::structure::detail {
 
@@ -50,47 +51,99 @@ HorizontalPlane fitHorizontal(const Cloud& c, double z0, double band) {
     return h;
 }
 
+struct Histogram {
+    float zmin = 0;
+    double bin = 0.01;
+    std::vector<double> smooth;
+    std::vector<std::size_t> peaks; // strongest first
+    double zOf(const Cloud& c, std::size_t i) const { return c.origin.z() + zmin + (double(i) + 0.5) * bin; }
+};
+
+template <typename Keep>
+std::optional<Histogram> histogram(const Cloud& c, double bin, Keep keep) {
+    Histogram h;
+    h.bin = bin;
+    bool any = false;
+    float zmax = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        if (!keep(i)) continue;
+        const float z = c.positions[i].z();
+        if (!any) { h.zmin = zmax = z; any = true; }
+        h.zmin = std::min(h.zmin, z);
+        zmax = std::max(zmax, z);
+    }
+    if (!any) return std::nullopt;
+    const std::size_t bins = std::size_t(std::ceil((double(zmax) - h.zmin) / bin)) + 1;
+    if (bins > 200000) return std::nullopt;
+    std::vector<double> raw(bins, 0.0);
+    for (std::size_t i = 0; i < c.size(); ++i)
+        if (keep(i)) raw[std::min(bins - 1, std::size_t((c.positions[i].z() - h.zmin) / bin))] += 1;
+    // Smooth over +-1 bin so a plane straddling two bins keeps its full weight.
+    h.smooth.assign(bins, 0.0);
+    for (std::size_t i = 0; i < bins; ++i) h.smooth[i] = raw[i] + (i > 0 ? raw[i - 1] : 0) + (i + 1 < bins ? raw[i + 1] : 0);
+    for (std::size_t i = 0; i < bins; ++i)
+        if ((i == 0 || h.smooth[i] >= h.smooth[i - 1]) && (i + 1 == bins || h.smooth[i] > h.smooth[i + 1]) && h.smooth[i] > 0)
+            h.peaks.push_back(i);
+    std::sort(h.peaks.begin(), h.peaks.end(), [&](std::size_t a, std::size_t b) { return h.smooth[a] > h.smooth[b]; });
+    if (h.peaks.size() > 64) h.peaks.resize(64);
+    return h;
+}
+
 } // namespace
 
-Status detectFloorCeiling(const Cloud& c, const StructureParams& p, StructureResult& out) {
+Status detectFloorCeiling(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
+                          StructureResult& out) {
     if (c.empty()) return makeError(ErrorCode::Degenerate, "structure: floor and ceiling: the cloud is empty");
-    float zmin = c.positions[0].z(), zmax = zmin;
-    for (const auto& q : c.positions) { zmin = std::min(zmin, q.z()); zmax = std::max(zmax, q.z()); }
-    const double bin = p.histogramBinM;
-    const std::size_t bins = std::size_t(std::ceil((double(zmax) - zmin) / bin)) + 1;
-    if (bins > 200000)
-        return makeError(ErrorCode::Degenerate, "structure: floor and ceiling: the cloud spans more than 2 km in height");
-    std::vector<double> hist(bins, 0.0);
-    for (const auto& q : c.positions) hist[std::size_t((q.z() - zmin) / bin)] += 1;
-    // Smooth over +-1 bin so a plane straddling two bins keeps its full weight.
-    std::vector<double> sm(bins, 0.0);
-    for (std::size_t i = 0; i < bins; ++i)
-        sm[i] = hist[i] + (i > 0 ? hist[i - 1] : 0) + (i + 1 < bins ? hist[i + 1] : 0);
-    std::vector<std::size_t> peaks;
-    for (std::size_t i = 0; i < bins; ++i)
-        if ((i == 0 || sm[i] >= sm[i - 1]) && (i + 1 == bins || sm[i] > sm[i + 1]) && sm[i] > 0) peaks.push_back(i);
-    std::sort(peaks.begin(), peaks.end(), [&](std::size_t a, std::size_t b) { return sm[a] > sm[b]; });
-    if (peaks.size() > 64) peaks.resize(64);
+    auto h = histogram(c, p.histogramBinM, [](std::size_t) { return true; });
+    if (!h) return makeError(ErrorCode::Degenerate, "structure: floor and ceiling: the cloud spans more than 2 km in height");
+    double sLo = 1e300, sHi = -1e300;
+    for (const auto& s : scanners) { sLo = std::min(sLo, s.z()); sHi = std::max(sHi, s.z()); }
+    // A plane needs real support: at least 5% of the points in its peak (smoothed over 3 bins).
+    const double minSupport = 0.05 * double(c.size()) / 3.0;
     double best = 0;
     std::size_t lo = 0, hi = 0;
-    for (std::size_t a : peaks)
-        for (std::size_t b : peaks) {
-            const double dz = (double(b) - double(a)) * bin;
+    for (std::size_t a : h->peaks)
+        for (std::size_t b : h->peaks) {
+            const double za = h->zOf(c, a), zb = h->zOf(c, b), dz = zb - za;
             if (dz < kMinStoreyM || dz > kMaxStoreyM) continue;
-            const double score = std::min(sm[a], sm[b]);
-            if (score > best) { best = score; lo = a; hi = b; }
+            if (!scanners.empty() && !(za < sLo - 0.2 && zb > sHi + 0.2)) continue;
+            // Strongest ceiling first (nothing above it competes), then the strongest floor.
+            const double score = h->smooth[b] * 1e12 + h->smooth[a];
+            if (std::min(h->smooth[a], h->smooth[b]) >= minSupport && score > best) { best = score; lo = a; hi = b; }
         }
-    // A plane needs real support: at least 5% of the points in its peak.
-    if (best < 0.05 * double(c.size()) / 3.0)
+    if (best == 0 && !scanners.empty()) // scanner heights unusable (e.g. unknown origins): strongest pair
+        for (std::size_t a : h->peaks)
+            for (std::size_t b : h->peaks) {
+                const double dz = h->zOf(c, b) - h->zOf(c, a);
+                if (dz < kMinStoreyM || dz > kMaxStoreyM) continue;
+                const double score = std::min(h->smooth[a], h->smooth[b]);
+                if (score >= minSupport && score > best) { best = score; lo = a; hi = b; }
+            }
+    if (best == 0)
         return makeError(ErrorCode::Degenerate,
                          "structure: floor and ceiling: no pair of horizontal planes 1.8-10 m apart (is this a room?)");
-    const double zLo = c.origin.z() + zmin + (double(lo) + 0.5) * bin;
-    const double zHi = c.origin.z() + zmin + (double(hi) + 0.5) * bin;
-    out.floor = fitHorizontal(c, zLo, p.planeBandM);
-    out.ceiling = fitHorizontal(c, zHi, p.planeBandM);
+    out.floor = fitHorizontal(c, h->zOf(c, lo), p.planeBandM);
+    out.ceiling = fitHorizontal(c, h->zOf(c, hi), p.planeBandM);
     if (out.floor.points < 3 || out.ceiling.points < 3)
         return makeError(ErrorCode::Degenerate, "structure: floor and ceiling: too few points to fit the planes");
     return {};
+}
+
+bool refineFloorInside(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
+                       StructureResult& out) {
+    double sLo = out.ceiling.z - 0.2;
+    for (const auto& s : scanners) sLo = std::min(sLo, s.z() - 0.2);
+    std::vector<std::uint8_t> inside(c.size(), 0);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const Eigen::Vector3d q = c.pointD(i);
+        inside[i] = q.z() < sLo && signedDistanceInside(out.polygon, q.head<2>()) > 0.1;
+    }
+    auto h = histogram(c, p.histogramBinM, [&](std::size_t i) { return inside[i] != 0; });
+    if (!h || h->peaks.empty()) return false;
+    const double z = h->zOf(c, h->peaks.front());
+    if (std::abs(z - out.floor.z) <= p.planeBandM || out.ceiling.z - z < kMinStoreyM) return false;
+    out.floor = fitHorizontal(c, z, p.planeBandM);
+    return true;
 }
 
 } // namespace scantag::structure::detail

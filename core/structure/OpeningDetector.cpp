@@ -16,7 +16,10 @@ namespace scantag::structure::detail {
 namespace {
 
 constexpr double kWallFractionStop = 0.1; // a row/column this much wall surface bounds an opening
-constexpr double kMinEmptyFill = 0.3;     // of the final rectangle
+// Of the cells in the final rectangle that were observed at all (empty or occupied), this share
+// must be empty: a window half hidden by a curtain and half out of every scanner's view still
+// qualifies, a wall with a few stray through-rays does not.
+constexpr double kMinEmptyOfObserved = 0.7;
 
 struct Box { int c0, c1, r0, r1; }; // inclusive cells
 
@@ -71,19 +74,22 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
             firm[2] = true;                     // the floor or wall surface
             firm[3] = b.r1 + 1 < img.rows;
             // An edge grown over occlusion is soft: compare the grown box with the empty cells.
-            int ec0 = b.c1, ec1 = b.c0, er0 = b.r1, er1 = b.r0, emptyCells = 0;
+            int ec0 = b.c1, ec1 = b.c0, er0 = b.r1, er1 = b.r0, emptyCells = 0, occupiedCells = 0;
             double depthSum = 0;
             std::vector<float> depths;
             for (int r = b.r0; r <= b.r1; ++r)
                 for (int c = b.c0; c <= b.c1; ++c)
-                    if (img.at(c, r) == CellLabel::Empty) {
+                    if (img.at(c, r) == CellLabel::Occupied) ++occupiedCells;
+                    else if (img.at(c, r) == CellLabel::Empty) {
                         ++emptyCells;
                         ec0 = std::min(ec0, c); ec1 = std::max(ec1, c); er0 = std::min(er0, r); er1 = std::max(er1, r);
                         depths.push_back(evidence[w].depthBehind[std::size_t(r) * img.cols + c]);
                         depthSum += depths.back();
                     }
             const int bw = b.c1 - b.c0 + 1, bh = b.r1 - b.r0 + 1;
-            if (bw < minCells || bh < minCells || emptyCells < kMinEmptyFill * bw * bh) continue;
+            if (bw < minCells || bh < minCells || emptyCells < (minCells / 2) * (minCells / 2) ||
+                emptyCells < kMinEmptyOfObserved * (emptyCells + occupiedCells))
+                continue;
             const int slack = 3;
             if (ec0 - b.c0 > slack) firm[0] = false;
             if (b.c1 - ec1 > slack) firm[1] = false;

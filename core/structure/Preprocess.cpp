@@ -186,7 +186,7 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
                                                      const TaskContext& ctx) {
     const std::size_t n = cloud.size();
     std::vector<std::uint8_t> keep(n, 1);
-    if (n <= std::size_t(k) + 1) return keep;
+    if (k <= 0 || n <= std::size_t(k) + 1) return keep;
     using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, std::uint32_t>;
     CloudAdaptor adaptor{cloud.positions};
     Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));

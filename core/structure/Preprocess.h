@@ -28,6 +28,7 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
 
 // Keep mask (1 = keep): a point is an outlier when the mean distance to its k nearest neighbours
 // exceeds the cloud's mean of that distance by sigma standard deviations (as PCL's filter).
+// k = 0 keeps every point.
 Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, double sigma, int threads,
                                                      const TaskContext& ctx);
 

@@ -11,8 +11,16 @@
 
 namespace scantag::structure::detail {
 
-// Stage 2: floor and ceiling from the z histogram, refined by least squares.
-Status detectFloorCeiling(const Cloud& cloud, const StructureParams& p, StructureResult& out);
+// Stage 2: floor and ceiling from the z histogram, refined by least squares. The ceiling is the
+// strongest plane above the scanners, the floor the strongest below them (the scanners stand in
+// the room); without usable scanner heights, the strongest pair a storey apart.
+Status detectFloorCeiling(const Cloud& cloud, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
+                          StructureResult& out);
+// After the walls: the floor again from the points inside the room polygon only, so ground seen
+// through a window can never outweigh a floor hidden by furniture. Returns true if it moved by
+// more than plane_band_m (the walls are then fitted again).
+bool refineFloorInside(const Cloud& cloud, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
+                       StructureResult& out);
 
 // Stage 3: room polygon and wall planes (fills polygon and walls; walls without labels yet).
 // Also returns the column footprints found as islands of the top view, in world metres.

@@ -67,9 +67,12 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         auto merged = voxelMerge(scans, p.voxelSizeM, p.threads, ctx.sub(0.0, 0.25));
         if (!merged) return merged.error();
         out.inputPoints = merged->inputPoints;
+        out.times.voxelS = since(t0);
+        const auto tOutliers = Clock::now();
         auto keep = statisticalInliers(merged->cloud, p.outlierNeighbours, p.outlierSigma, p.threads, ctx.sub(0.25, 0.45));
         if (!keep) return keep.error();
         compact(*merged, *keep);
+        out.times.outliersS = since(tOutliers);
         out.times.preprocessS = since(t0);
         if (ctx.cancelled()) return cancelled();
         ctx.info("structure: " + std::to_string(out.inputPoints) + " points, " + std::to_string(merged->cloud.size()) +
@@ -77,7 +80,7 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
 
         // 2. Floor and ceiling.
         t0 = Clock::now();
-        if (auto st = detail::detectFloorCeiling(merged->cloud, p, out); !st) return st.error();
+        if (auto st = detail::detectFloorCeiling(merged->cloud, merged->scanners, p, out); !st) return st.error();
         out.times.floorCeilingS = since(t0);
         ctx.report(0.5);
         if (ctx.cancelled()) return cancelled();
@@ -87,6 +90,12 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         std::vector<detail::TopViewIsland> islands;
         if (auto st = detail::detectWalls(merged->cloud, merged->scanners, p, out, islands, ctx.sub(0.5, 0.7)); !st)
             return st.error();
+        if (detail::refineFloorInside(merged->cloud, merged->scanners, p, out)) {
+            ctx.info("structure: floor moved after the walls were found; walls fitted again");
+            islands.clear();
+            if (auto st = detail::detectWalls(merged->cloud, merged->scanners, p, out, islands, ctx.sub(0.5, 0.7)); !st)
+                return st.error();
+        }
         out.times.wallsS = since(t0);
 
         // 4. Occupancy labelling (all points: those behind the walls are the evidence for openings).

@@ -6,7 +6,7 @@ ParameterSet structureParameters() {
     using P = ParamSpec;
     return ParameterSet("structure", {
         P::real("voxel_size_m", "Voxel size", "m", 0.02, 0.005, 0.2, "Downsampling grid for the detection stages"),
-        P::integer("outlier_neighbours", "Outlier neighbours", "", 8, 2, 64, "k of the statistical outlier filter"),
+        P::integer("outlier_neighbours", "Outlier neighbours", "", 8, 0, 64, "k of the statistical outlier filter; 0 turns it off"),
         P::real("outlier_sigma", "Outlier sigma", "", 3.0, 0.5, 20, "Drop points whose mean k-NN distance exceeds mean + sigma * std"),
         P::real("plane_band_m", "Plane band", "m", 0.03, 0.005, 0.2, "Half-width of the band of points fitted to floor, ceiling and walls"),
         P::real("histogram_bin_m", "Height histogram bin", "m", 0.01, 0.002, 0.1),

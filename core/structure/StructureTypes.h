@@ -93,7 +93,8 @@ struct TagOutcome {
 enum class PointUse : std::uint8_t { Free = 0, Floor, Ceiling, Wall, Column, Outside };
 
 struct StageTimes {
-    double preprocessS = 0, floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, columnsS = 0, tagsS = 0;
+    double preprocessS = 0, voxelS = 0, outliersS = 0; // preprocess = voxel + outliers
+    double floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, columnsS = 0, tagsS = 0;
 };
 
 struct StructureResult {

@@ -15,3 +15,7 @@ endif()
 # --- scantag-cli tags (h-rfid) ---
 scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tags scantag-cli)
+
+# --- run --detect (h-struct) ---
+scantag_add_test(NAME test_cli_structure LABEL core SOURCES test_cli_structure.cpp RunProcess.cpp LIBS scantag::core)
+add_dependencies(test_cli_structure scantag-cli scantag-sim)

@@ -59,7 +59,8 @@ TEST_P(StructureOnRoom, OpeningsFoundWithTheirKindNoFalseOnes) {
     EXPECT_EQ(r.openings.size(), truth.openings.size());
     for (const auto& to : truth.openings) {
         const Opening* o = testing::matchOpening(r, to);
-        ASSERT_NE(o, nullptr) << to.id;
+        ASSERT_NE(o, nullptr) << to.id << " " << sim::toString(to.type) << (to.open ? " open" : " closed") << " on " << to.wall
+                              << ": " << testing::labelsUnder(r, truth, to);
         EXPECT_EQ(o->kind, testing::kindOf(to.type)) << to.id;
         // Edges bounded by wall surface are measured; edges behind a curtain are only bounds.
         const bool firmU = o->firmLeft && o->firmRight, firmZ = o->firmBottom && o->firmTop;

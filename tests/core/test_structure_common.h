@@ -76,6 +76,22 @@ inline const Opening* matchOpening(const StructureResult& r, const sim::OpeningS
     return best;
 }
 
+// What the detected wall's label image holds under a true opening, for failure messages.
+inline std::string labelsUnder(const StructureResult& r, const sim::SceneSpec& scene, const sim::OpeningSpec& to) {
+    const sim::WallSpec* tw = nullptr;
+    for (const auto& w : scene.walls) if (w.id == to.wall) tw = &w;
+    const Wall* w = tw ? matchWall(r, *tw) : nullptr;
+    if (!w) return "no detected wall";
+    const auto& img = w->labels;
+    const double u = (to.centre.head<2>() - w->start).dot((w->end - w->start).normalized());
+    std::size_t n[4] = {0, 0, 0, 0};
+    for (int row = int(to.sillM / img.cellM); row < int((to.sillM + to.heightM) / img.cellM) && row < img.rows; ++row)
+        for (int col = int((u - 0.5 * to.widthM) / img.cellM); col < int((u + 0.5 * to.widthM) / img.cellM); ++col)
+            if (col >= 0 && col < img.cols) ++n[int(img.at(col, row))];
+    return w->id + " unseen " + std::to_string(n[0]) + " empty " + std::to_string(n[1]) + " occupied " + std::to_string(n[2]) +
+           " occluded " + std::to_string(n[3]);
+}
+
 inline OpeningKind kindOf(sim::OpeningType t) {
     return t == sim::OpeningType::Door ? OpeningKind::Door : t == sim::OpeningType::Window ? OpeningKind::Window : OpeningKind::Hole;
 }
