@@ -20,6 +20,8 @@ constexpr double kWallFractionStop = 0.1; // a row/column this much wall surface
 // must be empty: a window half hidden by a curtain and half out of every scanner's view still
 // qualifies, a wall with a few stray through-rays does not.
 constexpr double kMinEmptyOfObserved = 0.7;
+// A reveal (jamb, sill, head) seen obliquely from the scanners covers up to this many cells.
+constexpr int kRevealCells = 4;
 
 struct Box { int c0, c1, r0, r1; }; // inclusive cells
 
@@ -27,6 +29,44 @@ double fraction(const LabelImage& img, bool column, int index, int from, int to,
     int n = 0, hit = 0;
     for (int k = from; k <= to; ++k, ++n) hit += (column ? img.at(index, k) : img.at(k, index)) == l;
     return n ? double(hit) / n : 0.0;
+}
+
+void addComponentBoxes(const cv::Mat& mask, int minArea, const cv::Mat& skipIfAny, std::vector<Box>& boxes) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    std::vector<char> skip(std::size_t(n), 0);
+    if (!skipIfAny.empty())
+        for (int r = 0; r < mask.rows; ++r)
+            for (int c = 0; c < mask.cols; ++c)
+                if (skipIfAny.at<std::uint8_t>(r, c)) skip[std::size_t(labels.at<int>(r, c))] = 1;
+    for (int i = 1; i < n; ++i) {
+        if (skip[std::size_t(i)] || stats.at<int>(i, cv::CC_STAT_AREA) < minArea) continue;
+        Box b{stats.at<int>(i, cv::CC_STAT_LEFT), 0, stats.at<int>(i, cv::CC_STAT_TOP), 0};
+        b.c1 = b.c0 + stats.at<int>(i, cv::CC_STAT_WIDTH) - 1;
+        b.r1 = b.r0 + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1;
+        boxes.push_back(b);
+    }
+}
+
+// The empty cells are not the opening itself, only where rays were seen going through it: behind
+// a glazed window with nothing in range beyond, only the reveal (the wall's thickness around the
+// frame, a strip one to four cells wide) returns points behind the plane, and a curtain may hide
+// part of even that. So a seed is never judged by its own size; the box grown from it is
+// (detectOpenings), and a seed is anything that is not speckle.
+std::vector<Box> openingSeeds(const cv::Mat& empty, int minCells) {
+    // Opening first removes speckle (grazing rays at edges) so that it cannot widen a seed's box,
+    // closing then heals ray gaps.
+    const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+    cv::Mat opened, closed;
+    cv::morphologyEx(empty, opened, cv::MORPH_OPEN, k3);
+    cv::morphologyEx(opened, opened, cv::MORPH_CLOSE, k3, {-1, -1}, 2);
+    std::vector<Box> boxes;
+    addComponentBoxes(opened, 1, {}, boxes);
+    // The opening also erases strips under three cells wide, such as a sill reveal: keep those
+    // that are long enough to be an opening's edge and that no seed above already covers.
+    cv::morphologyEx(empty, closed, cv::MORPH_CLOSE, k3, {-1, -1}, 2);
+    addComponentBoxes(closed, minCells, opened, boxes);
+    return boxes;
 }
 
 } // namespace
@@ -41,21 +81,8 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
         cv::Mat empty(img.rows, img.cols, CV_8U);
         for (int r = 0; r < img.rows; ++r)
             for (int c = 0; c < img.cols; ++c) empty.at<std::uint8_t>(r, c) = img.at(c, r) == CellLabel::Empty ? 255 : 0;
-        // Opening first removes speckle (grazing rays at edges), closing then heals ray gaps.
-        const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-        cv::morphologyEx(empty, empty, cv::MORPH_OPEN, k3);
-        cv::morphologyEx(empty, empty, cv::MORPH_CLOSE, k3, {-1, -1}, 2);
-        cv::Mat labels, stats, centroids;
-        const int n = cv::connectedComponentsWithStats(empty, labels, stats, centroids, 8, CV_32S);
         const int minCells = std::max(2, int(p.minOpeningSizeM / cell));
-        std::vector<Box> boxes;
-        for (int i = 1; i < n; ++i) {
-            Box b{stats.at<int>(i, cv::CC_STAT_LEFT), 0, stats.at<int>(i, cv::CC_STAT_TOP), 0};
-            b.c1 = b.c0 + stats.at<int>(i, cv::CC_STAT_WIDTH) - 1;
-            b.r1 = b.r0 + stats.at<int>(i, cv::CC_STAT_HEIGHT) - 1;
-            if (b.c1 - b.c0 + 1 < minCells / 2 || b.r1 - b.r0 + 1 < minCells / 2) continue;
-            boxes.push_back(b);
-        }
+        std::vector<Box> boxes = openingSeeds(empty, minCells);
         for (Box b : boxes) {
             // Grow each side over rows/columns without wall surface.
             auto growable = [&](bool column, int index, int from, int to) {
@@ -75,16 +102,12 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
             firm[3] = b.r1 + 1 < img.rows;
             // An edge grown over occlusion is soft: compare the grown box with the empty cells.
             int ec0 = b.c1, ec1 = b.c0, er0 = b.r1, er1 = b.r0, emptyCells = 0, occupiedCells = 0;
-            double depthSum = 0;
-            std::vector<float> depths;
             for (int r = b.r0; r <= b.r1; ++r)
                 for (int c = b.c0; c <= b.c1; ++c)
                     if (img.at(c, r) == CellLabel::Occupied) ++occupiedCells;
                     else if (img.at(c, r) == CellLabel::Empty) {
                         ++emptyCells;
                         ec0 = std::min(ec0, c); ec1 = std::max(ec1, c); er0 = std::min(er0, r); er1 = std::max(er1, r);
-                        depths.push_back(evidence[w].depthBehind[std::size_t(r) * img.cols + c]);
-                        depthSum += depths.back();
                     }
             const int bw = b.c1 - b.c0 + 1, bh = b.r1 - b.r0 + 1;
             if (bw < minCells || bh < minCells || emptyCells < (minCells / 2) * (minCells / 2) ||
@@ -142,10 +165,26 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
             o.seenU1 = std::min((ec1 + 1) * cell, o.u1);
             o.seenZ0 = std::max(er0 * cell, o.z0);
             o.seenZ1 = std::min((er1 + 1) * cell, o.z1);
-            std::nth_element(depths.begin(), depths.begin() + std::ptrdiff_t(depths.size() / 2), depths.end());
-            o.depthBehindM = depths[depths.size() / 2];
+            // What lies behind is measured away from the reveal (its returns are only the wall's
+            // thickness deep). A rim of seen-through cells around an interior nothing came back
+            // from means the space behind is beyond range: outside, a window.
+            // depthBehindM stays the median over all seen-through cells (what the model reports).
+            std::vector<float> depths, inner;
+            for (int r = b.r0; r <= b.r1; ++r)
+                for (int c = b.c0; c <= b.c1; ++c) {
+                    if (img.at(c, r) != CellLabel::Empty) continue;
+                    depths.push_back(ev.depthBehind[at(c, r)]);
+                    if (r >= er0 + kRevealCells && r <= er1 - kRevealCells && c >= ec0 + kRevealCells && c <= ec1 - kRevealCells)
+                        inner.push_back(depths.back());
+                }
+            auto median = [](std::vector<float>& v) {
+                std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+                return double(v[v.size() / 2]);
+            };
+            o.depthBehindM = median(depths);
+            const bool beyondRange = inner.empty();
             if (o.z0 <= p.doorFloorGapM) { o.kind = OpeningKind::Door; o.z0 = 0; o.seenZ0 = std::min(o.seenZ0, p.doorFloorGapM); }
-            else o.kind = o.depthBehindM < p.holeMaxDepthM ? OpeningKind::Hole : OpeningKind::Window;
+            else o.kind = !beyondRange && median(inner) < p.holeMaxDepthM ? OpeningKind::Hole : OpeningKind::Window;
             // Two boxes grown into the same opening (a mullion, a curtain) are one.
             bool merged = false;
             for (Opening& prev : out.openings) {

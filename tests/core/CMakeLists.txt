@@ -57,5 +57,5 @@ add_dependencies(test_core_io_rigs scantag-sim) # RigSimTool runs the binary
 
 # --- structure (h-struct): detection on simulated rooms, voxel grid, model.json section ---
 scantag_add_test(NAME test_core_structure LABEL core
-  SOURCES test_structure.cpp test_structure_units.cpp
+  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp
   LIBS scantag::core)
