@@ -13,6 +13,13 @@ namespace CLI {
 class App;
 }
 
+namespace scantag {
+struct Scan;
+struct TaskContext;
+namespace model { struct Model; }
+namespace rfid { struct TagRecord; }
+} // namespace scantag
+
 namespace scantag::cli {
 
 // Registration flags shared by `register` and `run` (RegisterCommand.cpp).
@@ -45,11 +52,19 @@ struct RunOptions {
     std::optional<std::string> project;
     std::string outDir;
     RegistrationFlags registration;
+    bool detect = false;               // run the structure stage
+    std::vector<std::string> params;   // structure parameters, name=value
 };
 int runPipeline(const RunOptions& options);
 
 // `project info FILE`: a JSON summary (scans, points, element counts, schema version) on stdout.
 int runProjectInfo(const std::string& file);
+
+// `run --detect` (DetectStage.cpp): structure detection into model.structure, label PNGs into
+// OUT/structure/. Returns 0, or 1 after printing the error.
+int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
+                   const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
+                   const TaskContext& ctx);
 
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);

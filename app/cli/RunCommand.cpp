@@ -71,12 +71,14 @@ int runPipeline(const RunOptions& opt) {
 
     std::optional<std::vector<rfid::TagRecord>> tags;
     if (opt.tags) {
-        // Read, checked and carried along; no stage matches tags to geometry in this version.
         auto read = rfid::readTagTable(*opt.tags);
         if (!read) { printError(read.error().describe()); return 1; }
-        std::cerr << "tags: " << read->size() << " read from " << *opt.tags << "; none matched (no detection stage in this version)\n";
         tags = std::move(*read);
+        if (!opt.detect) std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no --detect)\n";
     }
+    if (!opt.params.empty() && !opt.detect) { printError("scantag-cli run: --param needs --detect"); return 1; }
+    if (opt.detect)
+        if (int rc = runDetectStage(scans, tags ? *tags : std::vector<rfid::TagRecord>{}, opt.params, opt.outDir, model, ctx); rc != 0) return rc;
 
     std::error_code ec;
     std::filesystem::create_directories(opt.outDir, ec);

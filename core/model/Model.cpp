@@ -1,6 +1,7 @@
 #include "core/model/Model.h"
 
 #include "core/geometry/Scan.h"
+#include "core/model/StructureJson.h"
 
 #include <nlohmann/json.hpp>
 
@@ -49,6 +50,7 @@ std::string toJson(const Model& model) {
         if (model.tags->count) tags["count"] = *model.tags->count;
         j["tags"] = tags;
     }
+    if (model.structure) j["structure"] = detail::structureToJson(*model.structure);
     return j.dump(1) + "\n";
 }
 
@@ -169,6 +171,10 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
         model.registration = reg;
     }
     if (const auto tags = j.find("tags"); tags != j.end()) model.tags = readTagsEntry(*tags, who, model.problems);
+    if (const auto st = j.find("structure"); st != j.end()) {
+        if (st->is_object()) model.structure = detail::structureFromJson(*st, who, model.problems);
+        else model.problems.push_back(makeError(ErrorCode::MalformedFile, who + ": \"structure\" is not an object"));
+    }
     return model;
 }
 

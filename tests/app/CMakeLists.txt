@@ -25,3 +25,7 @@ add_dependencies(test_cli_register scantag-cli scantag-sim)
 # --- scantag-cli run --project / project info (h-project) ---
 scantag_add_test(NAME test_cli_project LABEL core SOURCES test_cli_project.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_project scantag-cli scantag-sim)
+
+# --- run --detect (h-struct) ---
+scantag_add_test(NAME test_cli_structure LABEL core SOURCES test_cli_structure.cpp RunProcess.cpp LIBS scantag::core)
+add_dependencies(test_cli_structure scantag-cli scantag-sim)

@@ -72,3 +72,8 @@ scantag_add_test(NAME test_core_project LABEL core
 add_executable(project_crash_child project_crash_child.cpp)
 target_link_libraries(project_crash_child PRIVATE scantag::core)
 add_dependencies(test_core_project project_crash_child)
+
+# --- structure (h-struct): detection on simulated rooms, voxel grid, model.json section ---
+scantag_add_test(NAME test_core_structure LABEL core
+  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp
+  LIBS scantag::core)
