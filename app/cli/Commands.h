@@ -53,7 +53,6 @@ struct RunOptions {
     std::string outDir;
     RegistrationFlags registration;
     bool detect = false;               // run the structure stage
-    std::vector<std::string> params;   // structure parameters, name=value
 };
 int runPipeline(const RunOptions& options);
 

@@ -23,7 +23,7 @@ void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
     cmd.add_option("--exclude", f.exclude, "Leave a target out: T3 (every scan) or T3@scan_01 (one observation)");
     cmd.add_flag("--exclude-flagged", f.excludeFlagged, "Leave out the observations flagged by leave-one-out and solve again");
     cmd.add_option("--param", f.params,
-                   "SET.NAME=VALUE for the sets target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md)");
+                   "SET.NAME=VALUE for the sets target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md) and, with run --detect, structure (docs/formats/model-json.md)");
     cmd.add_option("--report", f.reportDir, "Write report.html, topview.png, picks.csv, residuals.csv here");
 }
 

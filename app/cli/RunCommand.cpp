@@ -61,7 +61,9 @@ int runPipeline(const RunOptions& opt) {
         auto picks = registration::readPicksCsv(*opt.picks);
         if (!picks) { printError(picks.error().describe()); return 1; }
         picksRead = std::move(*picks);
-        auto reg = runRegistration(scans, *opt.picks, opt.registration, ctx);
+        RegistrationFlags flags = opt.registration;
+        std::erase_if(flags.params, [](const std::string& a) { return a.rfind("structure.", 0) == 0; });
+        auto reg = runRegistration(scans, *opt.picks, flags, ctx);
         if (!reg) { printError(reg.error().describe()); return 1; }
         for (std::size_t i = 0; i < scans.size(); ++i)
             if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
@@ -76,9 +78,13 @@ int runPipeline(const RunOptions& opt) {
         tags = std::move(*read);
         if (!opt.detect) std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no --detect)\n";
     }
-    if (!opt.params.empty() && !opt.detect) { printError("scantag-cli run: --param needs --detect"); return 1; }
+    // One --param option for every stage: SET.NAME=VALUE; the "structure" set belongs to --detect.
+    std::vector<std::string> structureParams;
+    for (const auto& a : opt.registration.params)
+        if (a.rfind("structure.", 0) == 0) structureParams.push_back(a.substr(10));
+    if (!structureParams.empty() && !opt.detect) { printError("scantag-cli run: --param structure.*: needs --detect"); return 1; }
     if (opt.detect)
-        if (int rc = runDetectStage(scans, tags ? *tags : std::vector<rfid::TagRecord>{}, opt.params, opt.outDir, model, ctx); rc != 0) return rc;
+        if (int rc = runDetectStage(scans, tags ? *tags : std::vector<rfid::TagRecord>{}, structureParams, opt.outDir, model, ctx); rc != 0) return rc;
 
     std::error_code ec;
     std::filesystem::create_directories(opt.outDir, ec);

@@ -24,7 +24,6 @@ int main(int argc, char** argv) {
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
     scantag::cli::addRegistrationFlags(*runCmd, run.registration);
     runCmd->add_flag("--detect", run.detect, "Detect floor, ceiling, walls, openings and columns (refined by --tags)");
-    runCmd->add_option("--param", run.params, "Structure parameter name=value, repeatable (see docs/formats/model-json.md)");
 
     scantag::cli::RegisterOptions reg;
     auto* regCmd = app.add_subcommand("register", "Register scans from target picks; write poses.json (and a report)");

@@ -1,6 +1,6 @@
 #pragma once
 // The structure stage's parameters: one ParameterSet ("structure") for GUI forms, CLI
-// `--param name=value` and saved projects, and the typed struct the algorithms read.
+// `--param structure.name=value` and saved projects, and the typed struct the algorithms read.
 // Defaults work on the simulated rooms and the sample project at 0.1-0.2 deg steps.
 #include "core/params/ParameterSet.h"
 

@@ -59,12 +59,12 @@ TEST(CliDetect, WritesStructureAndLabelImages) {
 
 TEST(CliDetect, BadParameterIsOneLineNamingIt) {
     const fs::path& d = simulatedRoom();
-    auto r = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--detect", "--param", "voxel_size_m=9",
+    auto r = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--detect", "--param", "structure.voxel_size_m=9",
                                "--out", (kTmp / "bad").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("voxel_size_m"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    auto n = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--param", "voxel_size_m=0.03", "--out", (kTmp / "bad").string()});
+    auto n = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--param", "structure.voxel_size_m=0.03", "--out", (kTmp / "bad").string()});
     EXPECT_EQ(n.exitCode, 1);
     EXPECT_NE(n.err.find("--detect"), std::string::npos) << n.err;
 }
