@@ -42,9 +42,10 @@ TEST(CliProject, RunCreatesThenUpdatesAProjectAndInfoSummarisesIt) {
     EXPECT_EQ(j["registrations"], 0);
     EXPECT_EQ(j["tags"], 0);
 
-    // Second run into the same project: scan_01 again (replaced), scan_02 new, picks and tags.
+    // Second run into the same project: scan_01 again (replaced), scan_02 new, picks and tags. The
+    // 1.5-degree scans hold too few points per sphere to snap, so the picks are used as centres.
     r = runProcess(kCli, {"run", (dir / "scan_00.ply").string(), (dir / "scan_01.ply").string(),
-                          (dir / "scan_02.ply").string(), "--picks", (dir / "picks.csv").string(), "--tags",
+                          (dir / "scan_02.ply").string(), "--picks", (dir / "picks.csv").string(), "--no-snap", "--tags",
                           (dir / "tags.csv").string(), "--out", (kTmp / "out2").string(), "--project", project.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     info = runProcess(kCli, {"project", "info", project.string()});

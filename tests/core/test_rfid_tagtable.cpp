@@ -66,7 +66,9 @@ TEST(RfidTagTable, SimulatorTagsCsvReadsWithoutErrorForSeveralScenes) {
                 EXPECT_EQ(toString(got.kind), want.kind);
                 EXPECT_EQ(got.label, want.label);
                 ASSERT_TRUE(got.position.has_value());
-                EXPECT_NEAR(got.position->x(), want.position.x(), 5e-4);
+                // tags.csv positions are in scan 0's frame (the UCS), not the room frame.
+                const Eigen::Vector3d ucs = scene->scanners.front().worldFromScan.inverse() * want.position;
+                EXPECT_NEAR((*got.position - ucs).norm(), 0.0, 1e-3);
                 auto epc = decodeEpc(got.epc);
                 ASSERT_TRUE(epc.ok());
                 EXPECT_EQ(epc->scheme, EpcScheme::Sgtin96);
