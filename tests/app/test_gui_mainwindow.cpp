@@ -57,24 +57,27 @@ QString logDump(const w::LogPanel* log) {
 
 } // namespace
 
-TEST(GuiMainWindow, ConstructsWithSixDocksAndTheWelcomePage) {
+TEST(GuiMainWindow, ConstructsWithItsDocksAndTheWelcomePage) {
     clearSettings();
     MainWindow win;
     QStringList names;
     for (auto* dock : win.findChildren<QDockWidget*>()) names << dock->objectName();
     names.sort();
-    EXPECT_EQ(names, (QStringList{"logDock", "registrationDock", "reviewDock", "scansDock", "structureDock", "tagsDock"}));
+    EXPECT_EQ(names, (QStringList{"logDock", "registrationDock", "reviewDock", "scansDock", "structureDock", "tagsDock",
+                                   "undoHistoryDock"}));
     EXPECT_EQ(win.centralStack()->currentWidget(), win.welcomePanel());
     EXPECT_EQ(win.scansPanel()->rowCount(), 0);
     QStringList menus;
     for (QAction* a : win.menuBar()->actions()) menus << a->text();
-    EXPECT_EQ(menus, (QStringList{"&File", "&View", "&Help"}));
+    EXPECT_EQ(menus, (QStringList{"&File", "&Edit", "&View", "&Help"}));
     // Shortcuts a user sees next to the menu entries.
     QMap<QString, QKeySequence> shortcuts;
     for (QAction* a : win.findChildren<QAction*>()) shortcuts[a->text()] = a->shortcut();
     EXPECT_EQ(shortcuts.value("&Open scans..."), QKeySequence(QKeySequence::Open));
     EXPECT_EQ(shortcuts.value("&Quit"), QKeySequence("Ctrl+Q"));
     EXPECT_EQ(shortcuts.value("&Fit all"), QKeySequence("F"));
+    EXPECT_EQ(win.findChild<QAction*>("editUndo")->shortcut(), QKeySequence(QKeySequence::Undo));
+    EXPECT_EQ(win.findChild<QAction*>("editRedo")->shortcut(), QKeySequence(QKeySequence::Redo));
 }
 
 TEST(GuiMainWindow, ColourActionsSwitchTheViewAndFollowIt) {
