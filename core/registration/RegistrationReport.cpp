@@ -134,7 +134,7 @@ Result<std::vector<unsigned char>> renderTopViewPng(const std::vector<Scan>& sca
     };
     for (std::size_t s = 0; s < scans.size(); ++s) {
         if (!r.scans[s].registered) continue;
-        const cv::Vec3b c(uchar(kColours[s % 8][0]), uchar(kColours[s % 8][1]), uchar(kColours[s % 8][2]));
+        const cv::Vec3b c{uchar(kColours[s % 8][0]), uchar(kColours[s % 8][1]), uchar(kColours[s % 8][2])};
         const auto& pose = r.scans[s].worldFromScan;
         for (std::size_t i = s % kStride; i < scans[s].cloud.size(); i += kStride) {
             const cv::Point p = px(pose * scans[s].cloud.pointD(i));
