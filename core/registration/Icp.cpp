@@ -6,7 +6,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
+#include <utility>
 
 namespace scantag::registration {
 
@@ -34,6 +37,52 @@ Eigen::Isometry3d expSe3Small(const Eigen::Matrix<double, 6, 1>& x) {
 
 } // namespace
 
+namespace {
+
+// Target normals on demand: a subsampled source only ever meets a fraction of a dense target, so
+// estimating all of them up front would cost more than the ICP itself. A state byte per point makes
+// the first reader the writer; a reader that loses the race computes its own copy (same value).
+class LazyNormals {
+public:
+    LazyNormals(const IcpCloud& target, const detail::KdIndex& index, int k)
+        : target_(target), index_(index), k_(k), viewpoint_((target.viewpoint - target.origin).cast<float>()) {
+        if (target.normals.size() != target.points.size()) {
+            store_.resize(target.points.size());
+            state_ = std::make_unique<std::atomic<std::uint8_t>[]>(target.points.size());
+        }
+    }
+    Eigen::Vector3f operator()(std::uint32_t j) const {
+        if (!state_) return target_.normals[j];
+        auto& st = state_[j];
+        if (st.load(std::memory_order_acquire) == 2) return store_[j];
+        const Eigen::Vector3f n = detail::pointNormal(target_.points, index_, k_, viewpoint_, j);
+        std::uint8_t expected = 0;
+        if (st.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+            store_[j] = n;
+            st.store(2, std::memory_order_release);
+        }
+        return n;
+    }
+
+private:
+    const IcpCloud& target_;
+    const detail::KdIndex& index_;
+    int k_;
+    Eigen::Vector3f viewpoint_;
+    mutable std::vector<Eigen::Vector3f> store_;
+    std::unique_ptr<std::atomic<std::uint8_t>[]> state_;
+};
+
+constexpr std::uint32_t kNoMatch = 0xffffffffu;
+
+// One source point per voxel (the first in it): real points, so their noise is the scan's own.
+std::vector<std::uint32_t> sampleSource(const IcpCloud& source, double voxelM) {
+    if (voxelM <= 0) return {};
+    return detail::voxelDownsample(source.points, float(voxelM)).sourceOfPoint;
+}
+
+} // namespace
+
 Result<IcpResult> icpPointToPlane(const IcpCloud& source, const Eigen::Isometry3d& init, const IcpCloud& target,
                                   const IcpOptions& o, const TaskContext& ctx) {
     if (source.points.size() < 6 || target.points.size() < 6)
@@ -41,14 +90,12 @@ Result<IcpResult> icpPointToPlane(const IcpCloud& source, const Eigen::Isometry3
     if (!(o.maxCorrespondenceM > 0) || !(o.tukeyM > 0) || o.maxIterations < 1)
         return makeError(ErrorCode::InvalidArgument, "ICP: correspondence distance, kernel and iterations must be positive");
     const detail::KdIndex index(target.points);
-    std::vector<Eigen::Vector3f> estimated;
-    const std::vector<Eigen::Vector3f>* normals = &target.normals;
-    if (target.normals.size() != target.points.size()) {
-        if (!detail::estimateNormals(target.points, index, o.normalNeighbours, (target.viewpoint - target.origin).cast<float>(),
-                                     estimated, ctx.sub(0, 0.2)))
-            return makeError(ErrorCode::Cancelled, "ICP: cancelled");
-        normals = &estimated;
-    }
+    const LazyNormals normals(target, index, o.normalNeighbours);
+    if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "ICP: cancelled");
+    // Coarse to fine: a quarter of the iterations on a sparser sample get most of the way for little.
+    const std::vector<std::uint32_t> fine = sampleSource(source, o.sourceSampleM);
+    const std::vector<std::uint32_t> coarse = o.maxIterations >= 8 ? sampleSource(source, 2 * o.sourceSampleM) : std::vector<std::uint32_t>{};
+    const int coarseIterations = coarse.empty() ? 0 : o.maxIterations / 4;
     // Work in the target's float frame: world = target.origin + x. Source points map through
     // local(T) = (T translated by the origins), kept in double.
     Eigen::Isometry3d toTarget = Eigen::Translation3d(-target.origin) * init * Eigen::Translation3d(source.origin);
@@ -57,20 +104,31 @@ Result<IcpResult> icpPointToPlane(const IcpCloud& source, const Eigen::Isometry3
     IcpResult res;
     res.sourcePoints = source.points.size();
     res.targetPoints = target.points.size();
+    res.pairedPoints = fine.empty() ? source.points.size() : fine.size();
+    // The last match of each paired point bounds the next search: the nearest point is at most as far
+    // as the old one, which prunes most of the kd-tree descent once the pose settles.
+    std::vector<std::uint32_t> match;
     Normal6 last;
     for (int it = 0; it < o.maxIterations; ++it) {
         if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "ICP: cancelled");
+        const std::vector<std::uint32_t>& sample = it < coarseIterations ? coarse : fine;
+        const std::size_t count = sample.empty() ? source.points.size() : sample.size();
+        if (it == 0 || it == coarseIterations) match.assign(count, kNoMatch);
         const Eigen::Matrix3f rf = toTarget.linear().cast<float>();
         const Eigen::Vector3f tf = toTarget.translation().cast<float>();
         last = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, source.points.size(), 2048), Normal6{},
+            tbb::blocked_range<std::size_t>(0, count, 2048), Normal6{},
             [&](const tbb::blocked_range<std::size_t>& r, Normal6 acc) {
-                for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                for (std::size_t s = r.begin(); s < r.end(); ++s) {
+                    const std::size_t i = sample.empty() ? s : sample[s];
                     const Eigen::Vector3f q = rf * source.points[i] + tf;
+                    float bound = maxD2;
+                    if (match[s] != kNoMatch) bound = std::min(maxD2, (q - target.points[match[s]]).squaredNorm() * 1.0001f + 1e-12f);
                     std::uint32_t j;
                     float d2;
-                    if (!index.nearestWithin(q, maxD2, j, d2)) continue;
-                    const Eigen::Vector3f& n = (*normals)[j];
+                    if (!index.nearestWithin(q, bound, j, d2)) { match[s] = kNoMatch; continue; }
+                    match[s] = j;
+                    const Eigen::Vector3f n = normals(j);
                     if (n.isZero()) continue;
                     ++acc.pairs;
                     acc.sumD2 += d2;
@@ -95,18 +153,39 @@ Result<IcpResult> icpPointToPlane(const IcpCloud& source, const Eigen::Isometry3
         const Eigen::Matrix<double, 6, 1> step = -last.h.ldlt().solve(last.g);
         toTarget = expSe3Small(step) * toTarget;
         res.iterations = it + 1;
-        ctx.report(0.2 + 0.8 * double(it + 1) / o.maxIterations);
-        if (step.tail<3>().norm() < o.convergenceM && step.head<3>().norm() < o.convergenceRad) {
+        ctx.report(0.9 * double(it + 1) / o.maxIterations);
+        if (it >= coarseIterations && step.tail<3>().norm() < o.convergenceM && step.head<3>().norm() < o.convergenceRad) {
             res.converged = true;
             break;
         }
     }
     res.worldFromSource = Eigen::Translation3d(target.origin) * toTarget * Eigen::Translation3d(-source.origin);
-    res.fitness = double(last.pairs) / double(source.points.size());
-    res.inlierRmseM = last.pairs ? std::sqrt(last.sumD2 / double(last.pairs)) : 0;
+    std::size_t pairs = last.pairs;
+    double sumD2 = last.sumD2;
+    if (!fine.empty()) {
+        // Overlap and RMSE of every source point at the final pose, as a full-resolution run reports them.
+        const Eigen::Matrix3f rf = toTarget.linear().cast<float>();
+        const Eigen::Vector3f tf = toTarget.translation().cast<float>();
+        const auto all = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, source.points.size(), 4096), std::pair<std::size_t, double>{0, 0.0},
+            [&](const tbb::blocked_range<std::size_t>& r, std::pair<std::size_t, double> acc) {
+                for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                    std::uint32_t j;
+                    float d2;
+                    if (index.nearestWithin(rf * source.points[i] + tf, maxD2, j, d2)) { ++acc.first; acc.second += d2; }
+                }
+                return acc;
+            },
+            [](auto a, const auto& b) { return std::pair<std::size_t, double>{a.first + b.first, a.second + b.second}; });
+        pairs = all.first;
+        sumD2 = all.second;
+    }
+    res.fitness = double(pairs) / double(source.points.size());
+    res.inlierRmseM = pairs ? std::sqrt(sumD2 / double(pairs)) : 0;
     res.planeRmseM = last.inliers ? std::sqrt(last.sumR2 / double(last.inliers)) : 0;
     res.shiftM = (res.worldFromSource.translation() - init.translation()).norm();
     res.rotationRad = Eigen::AngleAxisd(res.worldFromSource.linear() * init.linear().transpose()).angle();
+    ctx.report(1.0);
     return res;
 }
 

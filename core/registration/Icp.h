@@ -1,8 +1,12 @@
 #pragma once
-// Point-to-plane ICP with a Tukey kernel, our own: nanoflann kd-tree on the target, k-NN PCA normals,
-// correspondences and the 6x6 normal equations accumulated in parallel (TBB). Pairs farther apart
-// than maxCorrespondenceM are outside the overlap and take no part. Each step is the small-angle
-// (linearised) solution, applied as a left update in the world frame.
+// Point-to-plane ICP with a Tukey kernel, our own: nanoflann kd-tree on the target (built once),
+// k-NN PCA normals (estimated lazily, only for target points that are ever matched, when the target
+// comes without normals), correspondences and the 6x6 normal equations accumulated in parallel (TBB).
+// Pairs farther apart than maxCorrespondenceM are outside the overlap and take no part. Each step is
+// the small-angle (linearised) solution, applied as a left update in the world frame. With
+// sourceSampleM > 0 the iterations pair one source point per voxel of that size (coarse to fine: the
+// first iterations at twice the size); the reported fitness and inlier RMSE are then measured on
+// every source point at the final pose, so they compare with a run that iterates on all points.
 // Reentrant; inputs are only read. Errors: InvalidArgument (empty or too small inputs), Degenerate
 // (fewer than 6 correspondences, or a singular system: e.g. a single plane), Cancelled.
 #include "core/base/Result.h"
@@ -24,18 +28,20 @@ struct IcpOptions {
     int maxIterations = 30;
     double convergenceM = 1e-5;        // stop when a step moves less than this ...
     double convergenceRad = 1e-6;      // ... and turns less than this
+    double sourceSampleM = 0;          // icpPointToPlane: voxel of the source subsample that is paired; 0 pairs all
 };
 
 struct IcpResult {
     Eigen::Isometry3d worldFromSource = Eigen::Isometry3d::Identity();
     double fitness = 0;          // fraction of source points with a correspondence (the overlap)
     double inlierRmseM = 0;      // RMS point-to-point distance of those correspondences (as Open3D reports it)
-    double planeRmseM = 0;       // RMS point-to-plane distance of the weighted inliers
+    double planeRmseM = 0;       // RMS point-to-plane distance of the weighted inliers of the last iteration
     int iterations = 0;
     bool converged = false;
     double shiftM = 0;           // how far the source frame's origin moved from the initial pose
     double rotationRad = 0;      // angle of the rotation change
     std::size_t sourcePoints = 0, targetPoints = 0; // after down-sampling
+    std::size_t pairedPoints = 0;                   // source points paired per iteration (sourceSampleM)
 };
 
 // Low level: source points in their own frame, target points in the world frame (with normals, or

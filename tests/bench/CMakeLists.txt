@@ -10,8 +10,12 @@ add_test(NAME bench_import_smoke
 set_tests_properties(bench_import_smoke PROPERTIES LABELS core TIMEOUT 300)
 
 # Benchmarks: executables printing figures against a peer run side by side (not CTest tests).
-add_executable(bench_icp bench_icp.cpp)
-target_link_libraries(bench_icp PRIVATE scantag::core nlohmann_json::nlohmann_json)
+add_executable(bench_icp bench_icp.cpp PeerPclIcp.cpp)
+target_link_libraries(bench_icp PRIVATE scantag::core nlohmann_json::nlohmann_json
+  pcl_registration pcl_features pcl_kdtree pcl_search pcl_common)
 # Benchmarks: run by hand, never by CTest (timings on a shared machine are not pass/fail).
 add_executable(bench_project bench_project.cpp)
 target_link_libraries(bench_project PRIVATE scantag::core)
+# The target solve and the 10-scan network adjustment (Google Benchmark), by hand like the others.
+add_executable(bench_network bench_network.cpp)
+target_link_libraries(bench_network PRIVATE scantag::core benchmark::benchmark)

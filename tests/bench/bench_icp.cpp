@@ -1,17 +1,28 @@
 // bench_icp: our point-to-plane ICP against Open3D's registration_icp (python3-open3d, run as a
-// child process on the same PLY files) on two simulated scans with a known true pose, side by side in
-// one run. Prints a table: normals and ICP seconds, iterations, fitness, inlier RMSE and the mean
-// point shift from the true pose. Not a unit test: figures only.
+// child process on the same PLY files) and PCL's IterativeClosestPointWithNormals (point-to-plane
+// LLS, in this process) on two simulated scans with a known true pose, side by side in one run: the
+// same input, initial pose, maximum correspondence distance (5 cm), iteration limit and k = 12
+// normals. Each tool's time is target normals + ICP (ours estimates its normals inside the ICP call).
+// Open3D's relative-change tests are set to 0 so that it, too, runs the whole iteration limit (its
+// defaults stop it early, which made earlier runs of this bench compare unequal work).
+// Every final pose is then scored by one evaluator on the FULL clouds (fitness and inlier RMSE as
+// Open3D defines them: nearest target point within 5 cm), with its error against the true pose.
+// Not a unit test: figures only. --step-deg 0.1 gives two scans of about 5 M points each.
 //   bench_icp [--step-deg 0.2] [--dir /tmp/bench_icp] [--python /usr/bin/python3] [--iterations 30]
+//             [--sample-m 0.01] [--pcl 1]
 #include "core/io/ScanIO.h"
 #include "core/registration/Icp.h"
 #include "core/registration/detail/PointSearch.h" // to time the normals on their own
 #include "core/sim/SceneGenerator.h"
 #include "core/sim/ScanSimulator.h"
 
+#include "PeerPclIcp.h"
+
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +30,9 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace scantag;
 namespace fs = std::filesystem;
@@ -55,17 +68,44 @@ tgt.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(k))
 t1 = time.perf_counter()
 r = o3d.pipelines.registration.registration_icp(src, tgt, dmax, init,
     o3d.pipelines.registration.TransformationEstimationPointToPlane(),
-    o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters))
+    o3d.pipelines.registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=iters))
 t2 = time.perf_counter()
 print(json.dumps({"normals_s": t1 - t0, "icp_s": t2 - t1, "fitness": r.fitness, "inlier_rmse": r.inlier_rmse,
                   "T": np.asarray(r.transformation).reshape(-1).tolist(), "src": len(src.points), "tgt": len(tgt.points)}))
 )PY";
 
+
+struct Score {
+    double fitness = 0, rmseM = 0;
+};
+
+// Fitness and inlier RMSE of a pose on the full clouds, as Open3D's evaluate_registration defines
+// them, so that every tool's final pose is scored the same way.
+Score score(const Cloud& src, const Cloud& tgt, const registration::detail::KdIndex& index, const Eigen::Isometry3d& tgtFromSrc,
+            double maxM) {
+    const Eigen::Isometry3d local = Eigen::Translation3d(-tgt.origin) * tgtFromSrc * Eigen::Translation3d(src.origin);
+    const Eigen::Matrix3f r = local.linear().cast<float>();
+    const Eigen::Vector3f t = local.translation().cast<float>();
+    std::size_t n = 0;
+    double sum = 0;
+    for (std::size_t i = 0; i < src.size(); ++i) {
+        std::uint32_t j;
+        float d2;
+        if (index.nearestWithin(r * src.positions[i] + t, float(maxM * maxM), j, d2)) { ++n; sum += d2; }
+    }
+    return {double(n) / double(src.size()), n ? std::sqrt(sum / double(n)) : 0};
+}
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    double stepDeg = 0.2;
+    double stepDeg = 0.2, sampleM = 0.01;
     int iterations = 30;
+    bool withPcl = true;
     fs::path dir = "/tmp/bench_icp";
     std::string python = "/usr/bin/python3";
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -74,6 +114,8 @@ int main(int argc, char** argv) {
         else if (a == "--dir") dir = argv[i + 1];
         else if (a == "--python") python = argv[i + 1];
         else if (a == "--iterations") iterations = std::atoi(argv[i + 1]);
+        else if (a == "--sample-m") sampleM = std::atof(argv[i + 1]);
+        else if (a == "--pcl") withPcl = std::atoi(argv[i + 1]) != 0;
         else { std::cerr << "bench_icp: unknown option " << a << '\n'; return 2; }
     }
     fs::create_directories(dir);
@@ -94,55 +136,45 @@ int main(int argc, char** argv) {
     d.linear() = Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d(0.3, -0.5, 1).normalized()).toRotationMatrix();
     d.translation() = Eigen::Vector3d(1, 2, -0.5).normalized() * 0.03;
     const Eigen::Isometry3d init = d * truth;
+    const double maxM = 0.05;
 
     const fs::path srcPly = dir / "source.ply", tgtPly = dir / "target.ply";
     if (auto st = io::writePly(srcPly, src); !st) { std::cerr << st.error().describe() << '\n'; return 1; }
     if (auto st = io::writePly(tgtPly, tgt); !st) { std::cerr << st.error().describe() << '\n'; return 1; }
     std::cout << "source " << src.cloud.size() << " points, target " << tgt.cloud.size() << " points, step " << stepDeg
-              << " deg, start " << meanShift(src.cloud, init, truth) * 1000 << " mm mean shift from the truth\n";
+              << " deg, start " << meanShift(src.cloud, init, truth) * 1000 << " mm mean shift from the truth, "
+              << iterations << " iterations, max correspondence " << maxM << " m, k = 12 normals\n" << std::flush;
 
-    registration::IcpOptions o;
-    o.voxelM = 0;
-    o.maxIterations = iterations;
-    o.maxCorrespondenceM = 0.05;
-    o.normalNeighbours = 12;
-    o.convergenceM = 0; // the same iteration count as Open3D's unless it converges by its own test
-    o.convergenceRad = 0;
-
-    struct Row { std::string name; double normalsS, icpS, fitness, rmse, shift; int iters; std::size_t s, t; };
+    struct Row { std::string name; double normalsS, icpS; double ownFitness, ownRmse; Eigen::Isometry3d pose; int iters; };
     std::vector<Row> rows;
-    {
+    auto runOurs = [&](const std::string& name, double sample) -> bool {
+        registration::IcpOptions o;
+        o.voxelM = 0;
+        o.maxIterations = iterations;
+        o.maxCorrespondenceM = maxM;
+        o.normalNeighbours = 12;
+        o.convergenceM = 0; // the same iteration count as the peers' unless it converges by its own test
+        o.convergenceRad = 0;
+        o.sourceSampleM = sample;
         registration::IcpCloud a, b;
         a.origin = src.cloud.origin;
         a.points = src.cloud.positions;
         b.origin = tgt.cloud.origin;
         b.points = tgt.cloud.positions;
         b.viewpoint = tgt.scannerOrigin;
-        // Normals timed on their own, as Open3D's are; the ICP call then builds its own kd-tree, as
-        // registration_icp does.
+        // No normals given: the call builds its kd-tree and estimates the normals it needs, so its
+        // time is normals + ICP like the peers' sum.
         const auto t0 = std::chrono::steady_clock::now();
-        {
-            const registration::detail::KdIndex idx(b.points);
-            registration::detail::estimateNormals(b.points, idx, 12, (b.viewpoint - b.origin).cast<float>(), b.normals, {});
-        }
-        const auto t1 = std::chrono::steady_clock::now();
         auto r = registration::icpPointToPlane(a, init, b, o);
-        const auto t2 = std::chrono::steady_clock::now();
-        if (!r) { std::cerr << "ours failed: " << r.error().message << '\n'; return 1; }
-        rows.push_back({"scantag (all points)", std::chrono::duration<double>(t1 - t0).count(),
-                        std::chrono::duration<double>(t2 - t1).count(), r->fitness, r->inlierRmseM,
-                        meanShift(src.cloud, r->worldFromSource, truth), r->iterations, a.points.size(), b.points.size()});
-    }
-    {
-        registration::IcpOptions v = registration::IcpOptions{};
-        v.maxCorrespondenceM = 0.05;
-        const auto t0 = std::chrono::steady_clock::now();
-        auto r = registration::refineScan(src, init, {{&tgt, Eigen::Isometry3d::Identity()}}, v);
         const auto t1 = std::chrono::steady_clock::now();
-        if (!r) { std::cerr << "ours (voxel) failed: " << r.error().message << '\n'; return 1; }
-        rows.push_back({"scantag (2 cm voxels, default)", 0, std::chrono::duration<double>(t1 - t0).count(), r->fitness, r->inlierRmseM,
-                        meanShift(src.cloud, r->worldFromSource, truth), r->iterations, r->sourcePoints, r->targetPoints});
-    }
+        if (!r) { std::cerr << name << " failed: " << r.error().message << '\n'; return false; }
+        rows.push_back({name + " (" + std::to_string(r->pairedPoints) + " paired)", 0, seconds(t0, t1), r->fitness, r->inlierRmseM,
+                        r->worldFromSource, r->iterations});
+        std::cout << rows.back().name << ": " << rows.back().icpS << " s\n" << std::flush;
+        return true;
+    };
+    if (!runOurs("scantag sampled " + std::to_string(int(sampleM * 1000)) + " mm", sampleM)) return 1;
+    if (!runOurs("scantag all points", 0)) return 1;
     {
         const fs::path script = dir / "o3d_icp.py";
         std::ofstream(script) << kOpen3d;
@@ -153,7 +185,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 16; ++i) js << (i ? "," : "") << m[std::size_t(i)];
         js << ']';
         const std::string cmd = python + " " + script.string() + " " + srcPly.string() + " " + tgtPly.string() + " '" +
-                                js.str() + "' 12 0.05 " + std::to_string(iterations);
+                                js.str() + "' 12 " + std::to_string(maxM) + " " + std::to_string(iterations);
         const auto t0 = std::chrono::steady_clock::now();
         const std::string out = runCapture(cmd);
         const auto t1 = std::chrono::steady_clock::now();
@@ -162,20 +194,34 @@ int main(int argc, char** argv) {
             std::array<double, 16> t{};
             for (std::size_t k = 0; k < 16; ++k) t[k] = j["T"][k].get<double>();
             auto pose = fromRowMajor(t, "open3d");
-            rows.push_back({"Open3D 0.16 registration_icp", j["normals_s"], j["icp_s"], j["fitness"], j["inlier_rmse"],
-                            pose ? meanShift(src.cloud, *pose, truth) : -1, iterations, j["src"], j["tgt"]});
-            std::cout << "(Open3D process incl. PLY reads: " << std::chrono::duration<double>(t1 - t0).count() << " s)\n";
+            if (!pose) throw std::runtime_error(pose.error().message);
+            rows.push_back({"Open3D 0.16 registration_icp", j["normals_s"], j["icp_s"], j["fitness"], j["inlier_rmse"], *pose, iterations});
+            std::cout << "(Open3D process incl. PLY reads: " << seconds(t0, t1) << " s)\n" << std::flush;
         } catch (const std::exception& e) {
             std::cerr << "Open3D run failed (" << e.what() << "): " << out << '\n';
         }
     }
-    std::printf("%-32s %9s %9s %9s %6s %8s %10s %11s %9s %9s\n", "run", "normals_s", "icp_s", "total_s", "iters", "fitness",
-                "rmse_mm", "shift_mm", "src", "tgt");
-    for (const auto& r : rows)
-        std::printf("%-32s %9.2f %9.2f %9.2f %6d %8.4f %10.3f %11.3f %9zu %9zu\n", r.name.c_str(), r.normalsS, r.icpS,
-                    r.normalsS + r.icpS, r.iters, r.fitness, r.rmse * 1000, r.shift * 1000, r.s, r.t);
-    if (rows.size() == 3 && rows[0].icpS > 0)
-        std::printf("time ratio Open3D / scantag (same input, normals + ICP): %.2f\n",
-                    (rows[2].normalsS + rows[2].icpS) / (rows[0].normalsS + rows[0].icpS));
+    if (withPcl) {
+        const auto r = bench::pclPointToPlaneIcp(src.cloud, tgt.cloud, tgt.scannerOrigin, init, maxM, iterations, 12, 2);
+        rows.push_back({"PCL 1.13 ICPWithNormals (LLS)", r.normalsS, r.icpS, -1, std::sqrt(r.fitnessScore), r.targetFromSource, iterations});
+        std::cout << "PCL: " << r.normalsS + r.icpS << " s, converged " << r.converged << '\n' << std::flush;
+    }
+
+    const registration::detail::KdIndex index(tgt.cloud.positions);
+    std::printf("\n%-36s %9s %9s %9s %6s %8s %9s | %8s %9s %8s %9s %9s\n", "run", "normals_s", "icp_s", "total_s", "iters",
+                "fitness", "rmse_mm", "fit_full", "rmse_full", "dt_mm", "dR_mdeg", "shift_mm");
+    for (const auto& r : rows) {
+        const Score sc = score(src.cloud, tgt.cloud, index, r.pose, maxM);
+        const double dt = (r.pose.translation() - truth.translation()).norm() * 1000;
+        const double dr = Eigen::AngleAxisd(r.pose.linear() * truth.linear().transpose()).angle() * 180 / std::numbers::pi * 1000;
+        std::printf("%-36s %9.2f %9.2f %9.2f %6d %8.4f %9.3f | %8.4f %9.3f %8.3f %9.3f %9.3f\n", r.name.c_str(), r.normalsS, r.icpS,
+                    r.normalsS + r.icpS, r.iters, r.ownFitness, r.ownRmse * 1000, sc.fitness, sc.rmseM * 1000, dt, dr,
+                    meanShift(src.cloud, r.pose, truth) * 1000);
+    }
+    std::printf("(fitness/rmse_mm: each tool's own report; PCL's is sqrt(getFitnessScore), its fitness n/a. fit_full/rmse_full:\n"
+                " one evaluator on the full clouds. dt/dR: pose error vs truth; shift: mean point shift from the true pose)\n");
+    const double ours = rows[0].normalsS + rows[0].icpS;
+    for (std::size_t k = 1; k < rows.size(); ++k)
+        std::printf("time ratio %s / %s: %.2f\n", rows[k].name.c_str(), rows[0].name.c_str(), (rows[k].normalsS + rows[k].icpS) / ours);
     return 0;
 }

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -43,6 +44,38 @@ Downsampled voxelDownsample(const std::vector<Eigen::Vector3f>& pts, float voxel
     return out;
 }
 
+namespace {
+
+Eigen::Vector3f normalOf(const std::vector<Eigen::Vector3f>& pts, const std::uint32_t* idx, std::size_t n,
+                         const Eigen::Vector3f& viewpoint, const Eigen::Vector3f& at) {
+    if (n < 3) return Eigen::Vector3f::Zero();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < n; ++a) mean += pts[idx[a]].cast<double>();
+    mean /= double(n);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t a = 0; a < n; ++a) {
+        const Eigen::Vector3d d = pts[idx[a]].cast<double>() - mean;
+        cov.noalias() += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
+    Eigen::Vector3f nrm = es.eigenvectors().col(0).cast<float>();
+    if (nrm.dot(viewpoint - at) < 0) nrm = -nrm;
+    return nrm;
+}
+
+} // namespace
+
+Eigen::Vector3f pointNormal(const std::vector<Eigen::Vector3f>& pts, const KdIndex& index, int k, const Eigen::Vector3f& viewpoint,
+                            std::size_t i) {
+    constexpr std::size_t kMax = 128;
+    const std::size_t kk = std::size_t(std::clamp(k, 3, int(kMax)));
+    std::uint32_t idx[kMax];
+    float d2[kMax];
+    const std::size_t n = index.knn(pts[i], kk, idx, d2);
+    return normalOf(pts, idx, n, viewpoint, pts[i]);
+}
+
 bool estimateNormals(const std::vector<Eigen::Vector3f>& pts, const KdIndex& index, int k, const Eigen::Vector3f& viewpoint,
                      std::vector<Eigen::Vector3f>& normals, const TaskContext& ctx) {
     normals.assign(pts.size(), Eigen::Vector3f::Zero());
@@ -53,23 +86,8 @@ bool estimateNormals(const std::vector<Eigen::Vector3f>& pts, const KdIndex& ind
         if (ctx.cancelled()) { stop = true; return; }
         std::vector<std::uint32_t> idx(kk);
         std::vector<float> d2(kk);
-        for (std::size_t i = r.begin(); i < r.end(); ++i) {
-            const std::size_t n = index.knn(pts[i], kk, idx.data(), d2.data());
-            if (n < 3) continue;
-            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-            for (std::size_t a = 0; a < n; ++a) mean += pts[idx[a]].cast<double>();
-            mean /= double(n);
-            Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-            for (std::size_t a = 0; a < n; ++a) {
-                const Eigen::Vector3d d = pts[idx[a]].cast<double>() - mean;
-                cov.noalias() += d * d.transpose();
-            }
-            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-            es.computeDirect(cov);
-            Eigen::Vector3f nrm = es.eigenvectors().col(0).cast<float>();
-            if (nrm.dot(viewpoint - pts[i]) < 0) nrm = -nrm;
-            normals[i] = nrm;
-        }
+        for (std::size_t i = r.begin(); i < r.end(); ++i)
+            normals[i] = normalOf(pts, idx.data(), index.knn(pts[i], kk, idx.data(), d2.data()), viewpoint, pts[i]);
     });
     return !stop && !ctx.cancelled();
 }

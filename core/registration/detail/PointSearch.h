@@ -82,6 +82,9 @@ Downsampled voxelDownsample(const std::vector<Eigen::Vector3f>& pts, float voxel
 // false when cancelled.
 bool estimateNormals(const std::vector<Eigen::Vector3f>& pts, const KdIndex& index, int k, const Eigen::Vector3f& viewpoint,
                      std::vector<Eigen::Vector3f>& normals, const TaskContext& ctx);
+// The same normal for one point i (k clamped to 3..128); zero with fewer than 3 neighbours.
+Eigen::Vector3f pointNormal(const std::vector<Eigen::Vector3f>& pts, const KdIndex& index, int k, const Eigen::Vector3f& viewpoint,
+                            std::size_t i);
 
 // Tukey biweight for residual r with cut-off c (0 beyond), and Huber's weight with threshold k.
 inline double tukeyWeight(double r, double c) {
