@@ -69,6 +69,8 @@ list(APPEND core_io_sources
 list(APPEND core_sim_sources
   sim/RigSimulator.cpp
 )
+# --- sim: planar fiducial plates for the target fits (s3-icp) ---
+list(APPEND core_sim_sources sim/TargetPlate.cpp)
 
 # --- io: las (h-las) ---
 list(APPEND core_io_sources
@@ -119,7 +121,9 @@ list(APPEND core_io_sources
 set(core_registration_sources
   registration/detail/PointSearch.cpp
   registration/detail/SphereModel.cpp
+  registration/detail/PlateFit.cpp
   registration/TargetFit.cpp
+  registration/CheckerboardFit.cpp
   registration/SphereProposals.cpp
   registration/TargetQa.cpp
   registration/NetworkAdjustment.cpp

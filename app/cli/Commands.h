@@ -26,6 +26,7 @@ namespace scantag::cli {
 struct RegistrationFlags {
     bool icp = false, noSnap = false, noAdjust = false, excludeFlagged = false;
     std::optional<double> targetRadiusM;
+    std::string targetKind = "sphere"; // sphere | disc | checkerboard
     std::vector<std::string> exclude, params;
     std::optional<std::string> reportDir;
 };

@@ -18,7 +18,9 @@ void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
     cmd.add_flag("--icp", f.icp, "Refine every scan by point-to-plane ICP after the target solution");
     cmd.add_option("--target-radius", f.targetRadiusM, "Sphere target radius in metres (default 0.0725)")
         ->check(CLI::Range(0.005, 1.0));
-    cmd.add_flag("--no-snap", f.noSnap, "Use the picked points as centres (no sphere fit)");
+    cmd.add_option("--target", f.targetKind, "Target kind the picks snap to: sphere (default), disc or checkerboard")
+        ->check(CLI::IsMember({"sphere", "disc", "checkerboard"}));
+    cmd.add_flag("--no-snap", f.noSnap, "Use the picked points as centres (no target fit)");
     cmd.add_flag("--no-adjust", f.noAdjust, "Greedy pairwise chaining only (no network adjustment)");
     cmd.add_option("--exclude", f.exclude, "Leave a target out: T3 (every scan) or T3@scan_01 (one observation)");
     cmd.add_flag("--exclude-flagged", f.excludeFlagged, "Leave out the observations flagged by leave-one-out and solve again");
@@ -45,6 +47,11 @@ Result<registration::RegistrationOptions> registrationOptions(const Registration
     registration::RegistrationOptions o;
     o.snap = !f.noSnap;
     o.sphere = registration::sphereFitOptionsFrom(sets["target_fit"]);
+    o.disc = registration::discFitOptionsFrom(sets["target_fit"]);
+    o.checker = registration::checkerFitOptionsFrom(sets["target_fit"]);
+    const auto kind = registration::targetKindFromName(f.targetKind);
+    if (!kind) return makeError(ErrorCode::InvalidArgument, "scantag-cli: --target " + f.targetKind + ": expected sphere, disc or checkerboard");
+    o.targetKind = *kind;
     o.adjust = !f.noAdjust;
     o.adjustment = registration::adjustOptionsFrom(sets["network_adjustment"]);
     o.qa = registration::qaOptionsFrom(sets["target_qa"]);

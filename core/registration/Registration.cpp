@@ -113,7 +113,11 @@ Result<RegistrationResult> registerScans(const std::vector<Scan>& scans, const s
             out.raw = out.centre = *pt;
         }
         if (o.snap) {
-            auto fit = fitSphereTarget(scan.cloud, out.raw, scan.scannerOrigin, o.sphere, p.target + " in " + scan.name);
+            const std::string subject = p.target + " in " + scan.name;
+            auto fit = o.targetKind == TargetKind::Disc ? fitDiscTarget(scan.cloud, out.raw, scan.scannerOrigin, o.disc, subject)
+                       : o.targetKind == TargetKind::Checkerboard
+                           ? fitCheckerboardTarget(scan.cloud, out.raw, scan.scannerOrigin, o.checker, subject)
+                           : fitSphereTarget(scan.cloud, out.raw, scan.scannerOrigin, o.sphere, subject);
             if (fit) {
                 out.fit = *fit;
                 out.centre = fit->centre;

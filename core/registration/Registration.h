@@ -1,6 +1,7 @@
 #pragma once
 // The whole target-based registration, as the CLI (`register`, `run --picks`) and later the GUI run
-// it: resolve picks (names or indices; grid cells), snap each to the fitted sphere centre, chain
+// it: resolve picks (names or indices; grid cells), snap each to the fitted target centre (sphere,
+// disc or checkerboard, options.targetKind), chain
 // the scans greedily from scan 0 (PickRegistration) for a start, adjust the network (Ceres), flag
 // outliers by leave-one-out, optionally exclude them and solve again, optionally refine with ICP.
 // Scan 0 is the UCS. Reentrant; scans are only read. Errors: InvalidArgument (no scans, a pick naming
@@ -24,6 +25,9 @@ namespace scantag::registration {
 struct RegistrationOptions {
     bool snap = true;                  // false: use the picked points as centres
     SphereFitOptions sphere;
+    TargetKind targetKind = TargetKind::Sphere; // which fit snaps the picks
+    DiscFitOptions disc;
+    CheckerFitOptions checker;
     bool adjust = true;                // false: greedy chaining only
     AdjustOptions adjustment;
     QaOptions qa;

@@ -1,5 +1,6 @@
 #include "core/registration/TargetFit.h"
 
+#include "core/registration/detail/PlateFit.h"
 #include "core/registration/detail/PointSearch.h"
 #include "core/registration/detail/SphereModel.h"
 
@@ -12,28 +13,16 @@
 
 namespace scantag::registration {
 
-namespace {
+using detail::mm;
+using detail::otsu;
+using detail::PlaneFit;
+using detail::pointsNear;
+using detail::robustPlane;
 
-std::string mm(double m) {
-    std::ostringstream os;
-    os.precision(3);
-    os << m * 1000 << " mm";
-    return os.str();
-}
+namespace {
 
 Error refuse(const std::string& subject, const std::string& why) {
     return Error{ErrorCode::Degenerate, "target fit: " + subject + ": " + why};
-}
-
-// A linear pass is a few milliseconds even on million-point scans, and a click is a one-off, so no
-// index is built for it.
-std::vector<std::size_t> pointsNear(const Cloud& cloud, const Eigen::Vector3d& click, double radiusM) {
-    std::vector<std::size_t> out;
-    const Eigen::Vector3f q = (click - cloud.origin).cast<float>();
-    const float r2 = float(radiusM * radiusM);
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-        if ((cloud.positions[i] - q).squaredNorm() <= r2) out.push_back(i);
-    return out;
 }
 
 } // namespace
@@ -85,64 +74,6 @@ Result<TargetFit> fitSphereTarget(const Cloud& cloud, const Eigen::Vector3d& cli
     if (fit.shiftM > searchM) return refuse(subject, "the fitted centre is " + mm(fit.shiftM) + " from the click");
     return fit;
 }
-
-namespace {
-
-struct PlaneFit {
-    Eigen::Vector3d point, normal;
-    double rmsM = 0;
-    std::vector<std::size_t> inliers; // indices into the points given
-};
-
-PlaneFit robustPlane(const std::vector<Eigen::Vector3d>& pts, double cutM) {
-    std::vector<double> w(pts.size(), 1.0);
-    PlaneFit f;
-    for (int it = 0; it < 8; ++it) {
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        double sw = 0;
-        for (std::size_t i = 0; i < pts.size(); ++i) { mean += w[i] * pts[i]; sw += w[i]; }
-        if (sw <= 0) break;
-        mean /= sw;
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-        for (std::size_t i = 0; i < pts.size(); ++i) cov += w[i] * (pts[i] - mean) * (pts[i] - mean).transpose();
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-        f.point = mean;
-        f.normal = es.eigenvectors().col(0);
-        for (std::size_t i = 0; i < pts.size(); ++i) w[i] = detail::tukeyWeight(f.normal.dot(pts[i] - mean), cutM);
-    }
-    double ss = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        const double d = f.normal.dot(pts[i] - f.point);
-        if (std::abs(d) < 0.5 * cutM) { f.inliers.push_back(i); ss += d * d; }
-    }
-    f.rmsM = f.inliers.empty() ? 0 : std::sqrt(ss / double(f.inliers.size()));
-    return f;
-}
-
-// Otsu's threshold over 128 bins between the extremes.
-double otsu(const std::vector<float>& v) {
-    const auto [mnIt, mxIt] = std::minmax_element(v.begin(), v.end());
-    const double mn = *mnIt, mx = *mxIt;
-    if (mx - mn < 1e-9) return mx;
-    constexpr int kBins = 128;
-    std::vector<double> hist(kBins, 0);
-    for (float x : v) hist[std::size_t(std::min(kBins - 1, int((x - mn) / (mx - mn) * kBins)))] += 1;
-    double total = double(v.size()), sumAll = 0;
-    for (int b = 0; b < kBins; ++b) sumAll += b * hist[std::size_t(b)];
-    double w0 = 0, sum0 = 0, bestVar = -1;
-    int bestBin = 0;
-    for (int b = 0; b < kBins; ++b) {
-        w0 += hist[std::size_t(b)];
-        sum0 += b * hist[std::size_t(b)];
-        if (w0 == 0 || w0 == total) continue;
-        const double m0 = sum0 / w0, m1 = (sumAll - sum0) / (total - w0);
-        const double var = w0 * (total - w0) * (m0 - m1) * (m0 - m1);
-        if (var > bestVar) { bestVar = var; bestBin = b; }
-    }
-    return mn + (bestBin + 1) * (mx - mn) / kBins;
-}
-
-} // namespace
 
 Result<TargetFit> fitDiscTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
                                 const DiscFitOptions& o, const std::string& subject) {
@@ -258,7 +189,9 @@ ParameterSet targetFitParameters() {
                          ParamSpec::real("tukey_m", "Robust cut-off", "m", 0.010, 0.0005, 0.2, "Residuals beyond this get no weight"),
                          ParamSpec::real("disc_radius_m", "Disc radius", "m", 0.06, 0.005, 1.0, "Radius of the bright disc of planar targets"),
                          ParamSpec::real("disc_neighbourhood_m", "Disc neighbourhood", "m", 0.15, 0.01, 2.0,
-                                         "Points within this distance of the click are fitted")});
+                                         "Points within this distance of the click are fitted"),
+                         ParamSpec::real("checker_neighbourhood_m", "Checkerboard neighbourhood", "m", 0.12, 0.01, 2.0,
+                                         "Points within this distance of the click are fitted (2x2 checkerboard targets)")});
 }
 
 SphereFitOptions sphereFitOptionsFrom(const ParameterSet& p) {
@@ -278,6 +211,22 @@ DiscFitOptions discFitOptionsFrom(const ParameterSet& p) {
     o.minPoints = int(p.getInt("min_points"));
     o.maxPlaneRmsM = p.getDouble("max_rms_m");
     return o;
+}
+
+CheckerFitOptions checkerFitOptionsFrom(const ParameterSet& p) {
+    CheckerFitOptions o;
+    o.neighbourhoodM = p.getDouble("checker_neighbourhood_m");
+    o.minPoints = int(p.getInt("min_points"));
+    o.maxPlaneRmsM = p.getDouble("max_rms_m");
+    o.maxEdgeRmsM = p.getDouble("max_rms_m");
+    return o;
+}
+
+std::optional<TargetKind> targetKindFromName(const std::string& name) {
+    if (name == "sphere") return TargetKind::Sphere;
+    if (name == "disc") return TargetKind::Disc;
+    if (name == "checkerboard") return TargetKind::Checkerboard;
+    return std::nullopt;
 }
 
 } // namespace scantag::registration

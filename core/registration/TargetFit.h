@@ -5,6 +5,9 @@
 //    neighbourhoodFactor * radius of the click, refined by Gauss-Newton with Tukey weights.
 //  - Planar disc targets (a bright disc on a dark plate): robust plane fit, Otsu split of the
 //    intensities, circle fit to the bright/dark edge in the plane.
+//  - Planar 2x2 checkerboard targets: robust plane fit, Otsu split, a coarse search of the crossing
+//    (centre and angle) that best explains the bright/dark quadrants, then the two edge lines fitted
+//    to the bright/dark boundary samples; the centre is their intersection (CheckerboardFit.cpp).
 // A fit that is clearly wrong is refused with the reason (ErrorCode::Degenerate): too few points,
 // RMS too high, the centre on the scanner's side of the surface, or a centre far from the click.
 // All functions are reentrant; the cloud is only read. Units: metres.
@@ -14,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 
 namespace scantag::registration {
@@ -35,12 +39,26 @@ struct DiscFitOptions {
     double radiusToleranceM = 0.015;   // fitted edge radius farther than this from discRadiusM: refused
 };
 
+struct CheckerFitOptions {
+    double neighbourhoodM = 0.12;      // points within this distance of the click are used
+    int minPoints = 60;
+    double maxPlaneRmsM = 0.006;       // plane fit RMS above this: refused
+    double maxEdgeRmsM = 0.006;        // edge-line RMS above this: refused
+    double minAgreement = 0.8;         // fraction of plate points whose brightness fits the 2x2 pattern
+    double searchM = 0.05;             // the crossing is searched this far from the click's projection
+};
+
+// Which fit snaps a pick.
+enum class TargetKind { Sphere, Disc, Checkerboard };
+// "sphere", "disc", "checkerboard"; nullopt for anything else.
+std::optional<TargetKind> targetKindFromName(const std::string& name);
+
 struct TargetFit {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(); // scan-local frame
-    double rmsM = 0;                                  // sphere: radial residual RMS; disc: edge-circle RMS
+    double rmsM = 0;                                  // sphere: radial residual RMS; disc: edge-circle RMS; checker: edge-line RMS
     std::size_t pointsUsed = 0;                       // inliers of the final fit
     double shiftM = 0;                                // distance from the click to the centre
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero(); // disc only: plate normal towards the scanner
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero(); // plate targets only: plate normal towards the scanner
 };
 
 // scannerOrigin: the sensor position in the scan frame (the fit must face it). subject names the
@@ -50,10 +68,16 @@ Result<TargetFit> fitSphereTarget(const Cloud& cloud, const Eigen::Vector3d& cli
 // Needs intensity on the cloud (InvalidArgument otherwise).
 Result<TargetFit> fitDiscTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
                                 const DiscFitOptions& options, const std::string& subject);
+// Needs intensity on the cloud (InvalidArgument otherwise). Refuses (Degenerate) too few points, a
+// rough plate, no 2x2 pattern (agreement below minAgreement), edges that do not cross at about a
+// right angle or do not run through the crossing on both sides, a high edge RMS.
+Result<TargetFit> fitCheckerboardTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
+                                        const CheckerFitOptions& options, const std::string& subject);
 
 // Parameter set "target_fit" (names in snake_case with units) and its conversion.
 ParameterSet targetFitParameters();
 SphereFitOptions sphereFitOptionsFrom(const ParameterSet& params);
 DiscFitOptions discFitOptionsFrom(const ParameterSet& params);
+CheckerFitOptions checkerFitOptionsFrom(const ParameterSet& params);
 
 } // namespace scantag::registration

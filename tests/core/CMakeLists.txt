@@ -64,6 +64,7 @@ target_compile_definitions(test_core_rfid_import PRIVATE SCANTAG_SOURCE_DIR="${P
 # --- registration (h-reg): snapping, proposals, network adjustment, QA, ICP on simulated rooms ---
 scantag_add_test(NAME test_core_registration LABEL core
   SOURCES test_registration_targets.cpp test_registration_network.cpp test_registration_icp.cpp
+    test_registration_checker.cpp
   LIBS scantag::core)
 # --- project (h-project): the .stproj file; the crash test runs project_crash_child ---
 scantag_add_test(NAME test_core_project LABEL core
