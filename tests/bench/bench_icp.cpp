@@ -9,7 +9,7 @@
 // Open3D defines them: nearest target point within 5 cm), with its error against the true pose.
 // Not a unit test: figures only. --step-deg 0.1 gives two scans of about 5 M points each.
 //   bench_icp [--step-deg 0.2] [--dir /tmp/bench_icp] [--python /usr/bin/python3] [--iterations 30]
-//             [--sample-m 0.01] [--pcl 1]
+//             [--sample-m 0.01] [--pcl 1] [--ours-all 1]
 #include "core/io/ScanIO.h"
 #include "core/registration/Icp.h"
 #include "core/registration/detail/PointSearch.h" // to time the normals on their own
@@ -105,7 +105,7 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 int main(int argc, char** argv) {
     double stepDeg = 0.2, sampleM = 0.01;
     int iterations = 30;
-    bool withPcl = true;
+    bool withPcl = true, oursAll = true;
     fs::path dir = "/tmp/bench_icp";
     std::string python = "/usr/bin/python3";
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
         else if (a == "--iterations") iterations = std::atoi(argv[i + 1]);
         else if (a == "--sample-m") sampleM = std::atof(argv[i + 1]);
         else if (a == "--pcl") withPcl = std::atoi(argv[i + 1]) != 0;
+        else if (a == "--ours-all") oursAll = std::atoi(argv[i + 1]) != 0;
         else { std::cerr << "bench_icp: unknown option " << a << '\n'; return 2; }
     }
     fs::create_directories(dir);
@@ -174,7 +175,7 @@ int main(int argc, char** argv) {
         return true;
     };
     if (!runOurs("scantag sampled " + std::to_string(int(sampleM * 1000)) + " mm", sampleM)) return 1;
-    if (!runOurs("scantag all points", 0)) return 1;
+    if (oursAll && !runOurs("scantag all points", 0)) return 1;
     {
         const fs::path script = dir / "o3d_icp.py";
         std::ofstream(script) << kOpen3d;
