@@ -10,6 +10,9 @@ set(widgets_view_sources
   view/Marker.h
   view/MarkerLayer.cpp
   view/MarkerLayer.h
+  view/TargetGlyph.h
+  view/TargetLayer.cpp
+  view/TargetLayer.h
 )
 set(widgets_view_vtk_modules
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
@@ -48,6 +51,15 @@ set(widgets_tags_sources
 )
 # --- end tags panel ---
 
+# --- registration panel (s3-reggui) ---
+set(widgets_registration_sources
+  shell/PickCollection.cpp shell/PickCollection.h
+  panels/CorrespondenceModel.cpp panels/CorrespondenceModel.h
+  panels/RegistrationCommands.cpp panels/RegistrationCommands.h
+  panels/RegistrationActions.cpp
+)
+# --- end registration panel ---
+
 # --- parameter forms (lead) ---
 set(widgets_params_sources
   params/ParameterForm.cpp
@@ -56,7 +68,7 @@ set(widgets_params_sources
 # --- end parameter forms ---
 
 add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_tags_sources}
-  ${widgets_params_sources})
+  ${widgets_registration_sources} ${widgets_params_sources})
 add_library(scantag::widgets ALIAS scantag_widgets)
 set_target_properties(scantag_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(scantag_widgets PUBLIC ${PROJECT_SOURCE_DIR})

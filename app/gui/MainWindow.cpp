@@ -282,6 +282,8 @@ void MainWindow::wireSession() {
     connect(runner_.get(), &widgets::TaskRunner::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     connect(tagsPanel_, &widgets::TagsPanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     new widgets::TagMarkerLink(tagsPanel_, view_); // owned by the panel: tag markers, selection, fly-to
+    registrationPanel_->attach(scans_, view_, undoStack_, runner_.get());
+    connect(registrationPanel_, &widgets::RegistrationPanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     connect(runner_.get(), &widgets::TaskRunner::taskFinished, this,
             [this](widgets::TaskRunner::TaskId, const QString& name, bool ok, bool cancelled, const QString& message) {
                 if (cancelled)

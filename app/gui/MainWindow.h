@@ -51,6 +51,7 @@ public:
     widgets::TaskRunner* taskRunner() const { return runner_.get(); }
     widgets::LogPanel* logPanel() const { return logPanel_; }
     widgets::ScansPanel* scansPanel() const { return scansPanel_; }
+    widgets::RegistrationPanel* registrationPanel() const { return registrationPanel_; }
     widgets::ScanCollection* scanCollection() const { return scans_; }
     widgets::MessageBar* messageBar() const { return messageBar_; }
     widgets::WelcomePanel* welcomePanel() const { return welcome_; }

@@ -16,3 +16,8 @@ scantag_add_test(NAME test_widgets_params LABEL gui
 scantag_add_test(NAME test_widgets_tags LABEL gui
   SOURCES test_tags_panel.cpp ViewTestScene.cpp QtAppEnvironment.cpp
   LIBS scantag::widgets Qt6::Test)
+
+# The Registration panel: picking with snapping, proposals, solve, undo, exports (s3-reggui).
+scantag_add_test(NAME test_widgets_registration LABEL gui
+  SOURCES test_registration_panel.cpp ViewTestScene.cpp QtAppEnvironment.cpp
+  LIBS scantag::widgets Qt6::Test)

@@ -36,4 +36,18 @@ void ScanCollection::clear() {
     emit changed();
 }
 
+void ScanCollection::setWorldFromScan(int index, const Eigen::Isometry3d& worldFromScan) {
+    if (index < 0 || index >= count()) return;
+    auto moved = std::make_shared<Scan>(*scans_[std::size_t(index)]);
+    moved->worldFromScan = worldFromScan;
+    scans_[std::size_t(index)] = std::move(moved);
+    emit poseChanged(index);
+}
+
+int ScanCollection::indexOf(const std::string& name) const {
+    for (std::size_t i = 0; i < scans_.size(); ++i)
+        if (scans_[i]->name == name) return int(i);
+    return -1;
+}
+
 } // namespace scantag::widgets

@@ -27,9 +27,16 @@ public:
     // Indices out of range are ignored; duplicates count once.
     void remove(std::vector<int> indices);
     void clear();
+    // Replaces one scan's world_from_scan (a copy of the scan carries the new pose, so anything still
+    // holding the old shared_ptr keeps a consistent object). Out of range: ignored. Emits
+    // poseChanged(index), not changed(): the points are the same, only where they sit moved.
+    void setWorldFromScan(int index, const Eigen::Isometry3d& worldFromScan);
+    // Index of the scan with this name, or -1.
+    int indexOf(const std::string& name) const;
 
 signals:
     void changed();
+    void poseChanged(int index);
 
 private:
     std::vector<ScanPtr> scans_;

@@ -6,6 +6,7 @@
 #include "core/view/TurntableCamera.h"
 #include "widgets/view/MarkerLayer.h"
 #include "widgets/view/ScanLayer.h"
+#include "widgets/view/TargetLayer.h"
 
 #include <QElapsedTimer>
 #include <QEvent>
@@ -45,6 +46,7 @@ struct PointCloudView::Impl {
     vtkSmartPointer<vtkRenderer> renderer;
     vtkSmartPointer<vtkRenderer> overlay; // markers, drawn over the clouds with the same camera
     std::unique_ptr<MarkerLayer> markers;
+    std::unique_ptr<TargetLayer> targets;
     WId boundWindowId = 0;
     QPointer<QWindow> watchedSurface; // our native QWindow, to hear before X destroys it
 
@@ -177,6 +179,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(std::make_
     d_->overlay->SetActiveCamera(d_->renderer->GetActiveCamera());
     d_->overlay->InteractiveOff();
     d_->markers = std::make_unique<MarkerLayer>(d_->overlay);
+    d_->targets = std::make_unique<TargetLayer>(d_->overlay);
     d_->window = vtkSmartPointer<vtkRenderWindow>::New();
     d_->window->SetNumberOfLayers(2);
     d_->window->AddRenderer(d_->renderer);
@@ -213,6 +216,7 @@ PointCloudView::~PointCloudView() {
     d_->flightTimer.stop();
     d_->layers.clear();
     d_->markers.reset();
+    d_->targets.reset();
     if (d_->boundWindowId) d_->window->Finalize();
 }
 
@@ -243,7 +247,10 @@ void PointCloudView::setScans(std::vector<std::shared_ptr<const Scan>> scans) {
     }
     d_->recolour();
     d_->rebuildLod();
-    if (wasEmpty) d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin); // the origin moved
+    if (wasEmpty) { // the origin moved
+        d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin);
+        d_->targets->setGlyphs(d_->targets->glyphs(), d_->viewOrigin);
+    }
     if (wasEmpty && d_->totalPoints() > 0) fitAll();
     update();
 }
@@ -254,6 +261,13 @@ void PointCloudView::setMarkers(std::vector<Marker> markers) {
     d_->markers->setMarkers(std::move(markers), d_->viewOrigin);
     update();
 }
+
+void PointCloudView::setTargetGlyphs(std::vector<TargetGlyph> glyphs) {
+    d_->targets->setGlyphs(std::move(glyphs), d_->viewOrigin);
+    update();
+}
+
+const std::vector<TargetGlyph>& PointCloudView::targetGlyphs() const { return d_->targets->glyphs(); }
 
 const std::vector<Marker>& PointCloudView::markers() const { return d_->markers->markers(); }
 

@@ -26,6 +26,7 @@
 #include "core/view/Colouring.h"
 #include "widgets/view/Marker.h"
 #include "widgets/view/PickResult.h"
+#include "widgets/view/TargetGlyph.h"
 
 #include <QWidget>
 
@@ -81,6 +82,9 @@ public:
     // Index into markers(), or none.
     void setHighlightedMarker(std::optional<std::size_t> index);
     std::optional<std::size_t> highlightedMarker() const;
+    // Registration targets and proposals (TargetLayer), drawn over the clouds like the markers.
+    void setTargetGlyphs(std::vector<TargetGlyph> glyphs);
+    const std::vector<TargetGlyph>& targetGlyphs() const;
     void setMarkersVisible(bool on);
     bool markersVisible() const;
     // Nearest visible marker whose centre projects within radiusPx of widgetPixel (logical pixels).
