@@ -10,6 +10,9 @@ set(widgets_view_sources
   view/Marker.h
   view/MarkerLayer.cpp
   view/MarkerLayer.h
+  view/StructureScene.h
+  view/StructureLayer.cpp
+  view/StructureLayer.h
 )
 set(widgets_view_vtk_modules
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
@@ -48,6 +51,20 @@ set(widgets_tags_sources
 )
 # --- end tags panel ---
 
+# --- structure panel (s3-structgui) ---
+set(widgets_structure_sources
+  shell/StructureEdits.cpp shell/StructureEdits.h
+  shell/StructureCollection.cpp shell/StructureCollection.h
+  shell/StructureRecords.cpp
+  panels/StructureColours.h
+  panels/StructureCommands.cpp panels/StructureCommands.h
+  panels/StructureListModel.cpp panels/StructureListModel.h
+  panels/StructureEditBox.cpp panels/StructureEditBox.h
+  panels/OccupancyImageView.cpp panels/OccupancyImageView.h
+  panels/StructureViewLink.cpp panels/StructureViewLink.h
+)
+# --- end structure panel ---
+
 # --- parameter forms (lead) ---
 set(widgets_params_sources
   params/ParameterForm.cpp
@@ -56,7 +73,7 @@ set(widgets_params_sources
 # --- end parameter forms ---
 
 add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_tags_sources}
-  ${widgets_params_sources})
+  ${widgets_params_sources} ${widgets_structure_sources})
 add_library(scantag::widgets ALIAS scantag_widgets)
 set_target_properties(scantag_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(scantag_widgets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "widgets/panels/ReviewPanel.h"
 #include "widgets/panels/ScansPanel.h"
 #include "widgets/panels/StructurePanel.h"
+#include "widgets/panels/StructureViewLink.h"
 #include "widgets/panels/TagMarkerLink.h"
 #include "widgets/panels/TagsPanel.h"
 #include "widgets/panels/WelcomePanel.h"
@@ -282,6 +283,9 @@ void MainWindow::wireSession() {
     connect(runner_.get(), &widgets::TaskRunner::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     connect(tagsPanel_, &widgets::TagsPanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     new widgets::TagMarkerLink(tagsPanel_, view_); // owned by the panel: tag markers, selection, fly-to
+    structurePanel_->attach(runner_.get(), undoStack_, scans_, tagsPanel_->collection());
+    new widgets::StructureViewLink(structurePanel_, view_, tagsPanel_); // owned by the panel: overlays, selection
+    connect(structurePanel_, &widgets::StructurePanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
     connect(runner_.get(), &widgets::TaskRunner::taskFinished, this,
             [this](widgets::TaskRunner::TaskId, const QString& name, bool ok, bool cancelled, const QString& message) {
                 if (cancelled)
@@ -325,6 +329,7 @@ void MainWindow::openPaths(const QStringList& paths) {
             scans_->add(std::move(result->scans));
             for (auto& table : result->tagTables)
                 tagsPanel_->addTags(std::move(table.tags), tr("Load tags from %1").arg(QString::fromStdString(table.file.string())));
+            for (auto& s : result->structures) structurePanel_->loadFromModel(s.section, s.modelFile);
         });
 }
 

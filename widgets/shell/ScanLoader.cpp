@@ -49,6 +49,7 @@ void addManifest(const fs::path& path, std::size_t inputIndex, std::vector<FileJ
                                          "model.json reader: " + modelFile.string() + ": lists no usable scans"));
     ctx.info("Project " + modelFile.string() + ": " + std::to_string(manifest->scans.size()) + " scans listed");
     for (auto& e : manifest->scans) jobs.push_back({model::resolveScanFile(modelFile, e), e, inputIndex});
+    if (manifest->structure) out.structures.push_back({modelFile, std::move(*manifest->structure)});
     if (manifest->tags) {
         const fs::path tagFile = model::resolveModelPath(modelFile, manifest->tags->file);
         auto tags = rfid::readTagTable(tagFile);

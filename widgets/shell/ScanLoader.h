@@ -2,7 +2,7 @@
 // loadScanInputs: what File > Open and the command line hand to a task. Each input is
 //  - a scan file in any format the registry's importers read,
 //  - a model.json, whose listed scans are read and given their world_from_scan, and whose tag
-//    table (its optional "tags" entry) is read too, or
+//    table (its optional "tags" entry) is read too, and whose "structure" section is passed on, or
 //  - a folder: its model.json if it has one, otherwise every file in it with an extension an
 //    importer claims, in name order.
 // Qt-free and reentrant; runs on a worker thread. Progress spans all files. A file that fails is
@@ -11,6 +11,7 @@
 #include "core/base/Result.h"
 #include "core/geometry/Scan.h"
 #include "core/io/ImporterRegistry.h"
+#include "core/model/StructureSection.h"
 #include "core/rfid/TagRecord.h"
 #include "core/tasks/TaskContext.h"
 
@@ -26,9 +27,16 @@ struct LoadedTagTable {
     std::vector<rfid::TagRecord> tags;
 };
 
+// A model.json's structure section, as read (label images stay files beside it).
+struct LoadedStructure {
+    std::filesystem::path modelFile;
+    model::StructureSection section;
+};
+
 struct LoadedScans {
     std::vector<std::shared_ptr<const scantag::Scan>> scans;
     std::vector<LoadedTagTable> tagTables; // one per model.json with a readable "tags" entry
+    std::vector<LoadedStructure> structures; // one per model.json with a "structure" section
     std::vector<Error> problems;
     std::vector<std::filesystem::path> openedInputs; // inputs that gave at least one scan, for Recent files
 };

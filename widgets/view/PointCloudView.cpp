@@ -6,6 +6,7 @@
 #include "core/view/TurntableCamera.h"
 #include "widgets/view/MarkerLayer.h"
 #include "widgets/view/ScanLayer.h"
+#include "widgets/view/StructureLayer.h"
 
 #include <QElapsedTimer>
 #include <QEvent>
@@ -45,6 +46,7 @@ struct PointCloudView::Impl {
     vtkSmartPointer<vtkRenderer> renderer;
     vtkSmartPointer<vtkRenderer> overlay; // markers, drawn over the clouds with the same camera
     std::unique_ptr<MarkerLayer> markers;
+    std::unique_ptr<StructureLayer> structure;
     WId boundWindowId = 0;
     QPointer<QWindow> watchedSurface; // our native QWindow, to hear before X destroys it
 
@@ -177,6 +179,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(std::make_
     d_->overlay->SetActiveCamera(d_->renderer->GetActiveCamera());
     d_->overlay->InteractiveOff();
     d_->markers = std::make_unique<MarkerLayer>(d_->overlay);
+    d_->structure = std::make_unique<StructureLayer>(d_->renderer, d_->overlay);
     d_->window = vtkSmartPointer<vtkRenderWindow>::New();
     d_->window->SetNumberOfLayers(2);
     d_->window->AddRenderer(d_->renderer);
@@ -213,6 +216,7 @@ PointCloudView::~PointCloudView() {
     d_->flightTimer.stop();
     d_->layers.clear();
     d_->markers.reset();
+    d_->structure.reset();
     if (d_->boundWindowId) d_->window->Finalize();
 }
 
@@ -243,7 +247,10 @@ void PointCloudView::setScans(std::vector<std::shared_ptr<const Scan>> scans) {
     }
     d_->recolour();
     d_->rebuildLod();
-    if (wasEmpty) d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin); // the origin moved
+    if (wasEmpty) { // the origin moved
+        d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin);
+        d_->structure->setScene(d_->structure->scene(), d_->viewOrigin);
+    }
     if (wasEmpty && d_->totalPoints() > 0) fitAll();
     update();
 }
@@ -252,6 +259,18 @@ void PointCloudView::setMarkers(std::vector<Marker> markers) {
     if (d_->totalPoints() == 0 && d_->markers->markers().empty() && !markers.empty())
         d_->viewOrigin = markers.front().world; // keep the floats small for markers alone too
     d_->markers->setMarkers(std::move(markers), d_->viewOrigin);
+    update();
+}
+
+void PointCloudView::setStructureScene(StructureScene scene) {
+    if (d_->totalPoints() == 0 && d_->markers->markers().empty() && !scene.shapes.empty() && !scene.shapes[0].outline.empty())
+        d_->viewOrigin = scene.shapes[0].outline[0];
+    d_->structure->setScene(std::move(scene), d_->viewOrigin);
+    update();
+}
+
+void PointCloudView::setHighlightedStructure(const QString& id) {
+    d_->structure->setHighlighted(id);
     update();
 }
 

@@ -26,6 +26,7 @@
 #include "core/view/Colouring.h"
 #include "widgets/view/Marker.h"
 #include "widgets/view/PickResult.h"
+#include "widgets/view/StructureScene.h"
 
 #include <QWidget>
 
@@ -95,6 +96,11 @@ public:
     // What the camera looks at and orbits, in world metres.
     Eigen::Vector3d cameraFocalPoint() const;
     double cameraDistance() const;
+
+    // The room structure (translucent patches, opening frames; StructureLayer) and the element to
+    // highlight (empty: none).
+    void setStructureScene(StructureScene scene);
+    void setHighlightedStructure(const QString& id);
 
     std::size_t pointCount() const;
     std::size_t drawnPointCount() const; // < pointCount() while the LOD subset is shown

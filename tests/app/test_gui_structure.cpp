@@ -1,0 +1,317 @@
+// The Structure panel as a user meets it, on the bundled sample (simulated room with known truth,
+// registered and detected at build time): the sample opens showing its structure; detection runs
+// again through the panel (one undo step) and finds the walls and openings of ground_truth.json;
+// corrections (delete an opening, edit its rectangle, split and merge walls) are undo steps that
+// undo exactly; a tag selected in the Tags panel selects its element; the occupancy image shows
+// the selected wall; and the structure survives a project file round trip (SessionPart).
+#include "app/gui/MainWindow.h"
+#include "core/model/StructureJson.h"
+#include "core/project/ProjectStore.h"
+#include "widgets/panels/OccupancyImageView.h"
+#include "widgets/panels/StructureEditBox.h"
+#include "widgets/panels/StructureListModel.h"
+#include "widgets/panels/StructurePanel.h"
+#include "widgets/panels/StructureViewLink.h"
+#include "widgets/panels/TagsPanel.h"
+#include "widgets/shell/StructureCollection.h"
+#include "widgets/tasks/TaskRunner.h"
+#include "widgets/view/PointCloudView.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QScreen>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include <filesystem>
+#include <fstream>
+
+using scantag::app::MainWindow;
+namespace w = scantag::widgets;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSample = SCANTAG_TEST_SAMPLE_DIR;
+const fs::path kTmp = fs::path(SCANTAG_TEST_TMP) / "gui-structure";
+
+nlohmann::json groundTruth() {
+    std::ifstream in(kSample / "ground_truth.json");
+    return nlohmann::json::parse(in);
+}
+
+std::string jsonOf(const scantag::model::StructureSection& s) { return scantag::model::detail::structureToJson(s).dump(); }
+
+// Screenshots for the report: the window as the screen shows it (a widget grab misses VTK's pixels).
+void saveScreenshot(MainWindow& win, const std::string& name) {
+    fs::create_directories(kTmp);
+    win.view()->renderNow();
+    QTest::qWait(50);
+    const QPixmap shot = win.screen()->grabWindow(win.winId());
+    shot.save(QString::fromStdString((kTmp / name).string()));
+}
+
+// One window for the suite: the sample has three scans of a few hundred thousand points each.
+class GuiStructure : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        win_ = new MainWindow;
+        win_->resize(1600, 1000);
+        win_->show();
+        QSignalSpy idle(win_->taskRunner(), &w::TaskRunner::idle);
+        win_->openPaths({QString::fromStdString(kSample.string())});
+        ASSERT_TRUE(idle.wait(120000));
+        QTest::qWait(100);
+    }
+    static void TearDownTestSuite() {
+        delete win_;
+        win_ = nullptr;
+    }
+    w::StructurePanel* panel() { return win_->findChild<w::StructurePanel*>(); }
+    w::StructureCollection* structure() { return panel()->collection(); }
+    QUndoStack* stack() { return win_->undoStack(); }
+    void showStructureDock() {
+        auto* dock = win_->findChild<QDockWidget*>(QStringLiteral("structureDock"));
+        dock->show();
+        dock->raise();
+        QTest::qWait(50);
+    }
+    // Runs detection through the panel's button and waits for it.
+    bool detect() {
+        QSignalSpy done(panel(), &w::StructurePanel::detectionFinished);
+        if (!panel()->runButton()->isEnabled()) return false;
+        QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+        if (done.count() == 0 && !done.wait(180000)) return false;
+        return done.front().front().toBool();
+    }
+    static MainWindow* win_;
+};
+MainWindow* GuiStructure::win_ = nullptr;
+
+} // namespace
+
+TEST_F(GuiStructure, SampleOpensShowingItsStructure) {
+    const auto truth = groundTruth();
+    ASSERT_TRUE(structure()->hasStructure()) << "the sample's model.json has no structure section";
+    EXPECT_EQ(structure()->current().walls.size(), truth["walls"].size());
+    EXPECT_EQ(stack()->command(stack()->count() - 1)->text().left(20), QStringLiteral("Load structure from "));
+    // Every wall came with its label image, read back from the PNG beside model.json.
+    for (const auto& wall : structure()->current().walls) EXPECT_FALSE(wall.labels.cells.empty()) << wall.id;
+    // The overlays reached the view: floor, ceiling, one patch per wall, one frame per opening.
+    const auto scene = w::StructureViewLink::sceneFor(structure()->current());
+    EXPECT_GE(scene.shapes.size(), 2 + structure()->current().walls.size() + structure()->current().openings.size());
+    showStructureDock();
+    saveScreenshot(*win_, "sample-opened.png");
+}
+
+TEST_F(GuiStructure, DetectionThroughThePanelFindsTheTruthInOneUndoStep) {
+    const auto truth = groundTruth();
+    const int before = stack()->count();
+    ASSERT_TRUE(detect()) << panel()->messageText().toStdString();
+    const auto& s = structure()->current();
+    EXPECT_EQ(s.walls.size(), truth["walls"].size());
+    EXPECT_EQ(s.openings.size(), truth["openings"].size());
+    EXPECT_NEAR(s.ceiling.z - s.floor.z, truth["ceiling_z"].get<double>() - truth["floor_z"].get<double>(), 0.01);
+    ASSERT_EQ(stack()->count(), before + 1);
+    EXPECT_EQ(stack()->command(before)->text(),
+              QStringLiteral("Detect structure (%1 walls, %2 openings)").arg(s.walls.size()).arg(s.openings.size()));
+    // The list: floor, ceiling, walls, openings, columns, then the tags that matched nothing.
+    auto* m = panel()->listModel();
+    EXPECT_EQ(m->countOf(w::StructureRowKind::Wall), int(s.walls.size()));
+    EXPECT_EQ(m->countOf(w::StructureRowKind::Opening), int(s.openings.size()));
+    EXPECT_EQ(m->idAt(0), QStringLiteral("FLOOR"));
+    // Tag refinement: at least one opening says what its tag changed or confirmed.
+    bool anyTagged = false;
+    for (int r = 0; r < m->rowCount(); ++r)
+        anyTagged |= m->kindAt(r) == w::StructureRowKind::Opening && !m->index(r, int(w::StructureColumn::Tags)).data().toString().isEmpty();
+    EXPECT_TRUE(anyTagged);
+    // Selecting an opening shows its wall's occupancy image with empty and occupied cells.
+    panel()->selectElement(QString::fromStdString(s.openings.front().id));
+    auto* img = panel()->imageView();
+    EXPECT_EQ(img->wallId().toStdString(), s.openings.front().wall);
+    EXPECT_GT(img->count(scantag::structure::CellLabel::Empty), 0u);
+    EXPECT_GT(img->count(scantag::structure::CellLabel::Occupied), 0u);
+    showStructureDock();
+    saveScreenshot(*win_, "detected-opening-selected.png");
+    // Undo goes back to what was loaded; redo returns the run.
+    const std::string detected = jsonOf(s);
+    stack()->undo();
+    stack()->redo();
+    EXPECT_EQ(jsonOf(structure()->current()), detected);
+}
+
+TEST_F(GuiStructure, DeleteAnOpeningUndoRedo) {
+    ASSERT_TRUE(structure()->hasStructure());
+    const auto before = structure()->current();
+    ASSERT_FALSE(before.openings.empty());
+    const QString id = QString::fromStdString(before.openings.front().id);
+    panel()->selectElement(id);
+    ASSERT_TRUE(panel()->editBox()->deleteButton()->isEnabled());
+    QTest::mouseClick(panel()->editBox()->deleteButton(), Qt::LeftButton);
+    EXPECT_EQ(structure()->current().openings.size(), before.openings.size() - 1);
+    EXPECT_EQ(stack()->command(stack()->index() - 1)->text(), QStringLiteral("Delete opening ") + id);
+    EXPECT_EQ(structure()->corrections().size(), 1u);
+    stack()->undo();
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
+    EXPECT_TRUE(structure()->corrections().empty());
+    stack()->redo();
+    EXPECT_EQ(structure()->current().openings.size(), before.openings.size() - 1);
+    EXPECT_EQ(w::findOpening(structure()->current(), id.toStdString()), nullptr);
+    stack()->undo();
+}
+
+TEST_F(GuiStructure, EditAnOpeningsRectangleNumerically) {
+    const auto before = structure()->current();
+    const auto& o = before.openings.front();
+    panel()->selectElement(QString::fromStdString(o.id));
+    auto* box = panel()->editBox();
+    box->rectEdit(0)->setValue(o.u0 + 0.05);
+    box->rectEdit(1)->setValue(o.u1 - 0.05);
+    box->rectEdit(3)->setValue(o.z1 - 0.10);
+    QTest::mouseClick(box->applyRectButton(), Qt::LeftButton);
+    const auto* edited = w::findOpening(structure()->current(), o.id);
+    ASSERT_NE(edited, nullptr);
+    EXPECT_NEAR(edited->u0, o.u0 + 0.05, 1e-3);
+    EXPECT_NEAR(edited->widthM(), o.widthM() - 0.10, 2e-3);
+    EXPECT_NEAR(edited->z1, o.z1 - 0.10, 1e-3);
+    // The centre follows the rectangle: the edit narrowed it symmetrically and lowered its top.
+    EXPECT_NEAR((edited->centre - o.centre).head<2>().norm(), 0.0, 2e-3);
+    EXPECT_NEAR(edited->centre.z(), o.centre.z() - 0.05, 2e-3);
+    EXPECT_TRUE(stack()->command(stack()->index() - 1)->text().startsWith(QStringLiteral("Edit opening ")));
+    // A rectangle past the wall's end is refused with a message, and nothing is pushed.
+    const int count = stack()->count();
+    EXPECT_FALSE(panel()->setSelectedOpeningRect(o.u0, 1000.0, o.z0, o.z1));
+    EXPECT_EQ(stack()->count(), count);
+    EXPECT_NE(panel()->messageText().indexOf(QStringLiteral("does not fit")), -1) << panel()->messageText().toStdString();
+    stack()->undo();
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
+}
+
+TEST_F(GuiStructure, SplitAndMergeWallsUndo) {
+    const auto before = structure()->current();
+    const auto& w0 = before.walls.front();
+    const double len = w::wallLengthM(w0);
+    // Split where the wall has no opening.
+    double at = len / 2;
+    for (int k = 1; k < 20; ++k) {
+        bool free = true;
+        for (const auto& o : before.openings) free &= !(o.wall == w0.id && at > o.u0 - 0.1 && at < o.u1 + 0.1);
+        if (free) break;
+        at = len * k / 20.0;
+    }
+    EXPECT_TRUE(panel()->splitSelectedWall(at).ok() == false); // nothing selected yet
+    panel()->selectElement(QString::fromStdString(w0.id));
+    panel()->editBox()->splitAt()->setValue(at);
+    QTest::mouseClick(panel()->editBox()->splitButton(), Qt::LeftButton);
+    const auto& split = structure()->current();
+    ASSERT_EQ(split.walls.size(), before.walls.size() + 1) << panel()->messageText().toStdString();
+    const auto* a = w::findWall(split, w0.id + ".1");
+    const auto* b = w::findWall(split, w0.id + ".2");
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(w::wallLengthM(*a) + w::wallLengthM(*b), len, 1e-6);
+    EXPECT_EQ(a->labels.cols + b->labels.cols, w0.labels.cols);
+    // Merging the two halves gives the wall back (same line, same label image).
+    panel()->selectElements({QString::fromStdString(a->id), QString::fromStdString(b->id)});
+    ASSERT_TRUE(panel()->editBox()->mergeButton()->isEnabled());
+    QTest::mouseClick(panel()->editBox()->mergeButton(), Qt::LeftButton);
+    const auto& merged = structure()->current();
+    ASSERT_EQ(merged.walls.size(), before.walls.size());
+    const auto* m = w::findWall(merged, w0.id + ".1+" + w0.id + ".2");
+    ASSERT_NE(m, nullptr);
+    EXPECT_LT((m->start - w0.start).norm(), 1e-6);
+    EXPECT_LT((m->end - w0.end).norm(), 1e-6);
+    EXPECT_EQ(m->labels.cells, w0.labels.cells);
+    EXPECT_EQ(panel()->selectedElement().toStdString(), m->id); // the merged wall stays selected
+    EXPECT_EQ(stack()->command(stack()->index() - 1)->text().toStdString(),
+              "Merge walls " + w0.id + ".1 and " + w0.id + ".2");
+    stack()->undo();
+    stack()->undo();
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
+    // Merging two different walls: one wall fewer, its openings moved onto it.
+    panel()->selectElements({QString::fromStdString(before.walls[0].id), QString::fromStdString(before.walls[1].id)});
+    ASSERT_TRUE(panel()->mergeSelectedWalls().ok()) << panel()->messageText().toStdString();
+    EXPECT_EQ(structure()->current().walls.size(), before.walls.size() - 1);
+    stack()->undo();
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
+}
+
+TEST_F(GuiStructure, TagSelectionSelectsItsElement) {
+    const auto& s = structure()->current();
+    const scantag::structure::Opening* tagged = nullptr;
+    for (const auto& o : s.openings)
+        if (!o.tag.empty()) tagged = &o;
+    ASSERT_NE(tagged, nullptr) << "no opening took a tag's EPC";
+    auto* tags = win_->findChild<w::TagsPanel*>();
+    panel()->selectElement({});
+    tags->selectTag(QString::fromStdString(tagged->tag));
+    EXPECT_EQ(panel()->selectedElement().toStdString(), tagged->id);
+    EXPECT_EQ(w::StructureViewLink::elementOfTag(s, QString::fromStdString(tagged->tag).toUpper()).toStdString(), tagged->id);
+}
+
+TEST_F(GuiStructure, ClickingAWallInTheViewSelectsIt) {
+    const auto& s = structure()->current();
+    // A wall without openings, clicked at its middle in the top view (walls are lines there).
+    const scantag::structure::Wall* plain = nullptr;
+    for (const auto& wall : s.walls) {
+        bool any = false;
+        for (const auto& o : s.openings) any |= o.wall == wall.id;
+        if (!any && w::wallLengthM(wall) > 1.0) plain = &wall;
+    }
+    ASSERT_NE(plain, nullptr);
+    win_->view()->setMarkersVisible(false); // markers win clicks; this one is for the wall
+    win_->view()->viewTop();
+    win_->view()->renderNow();
+    const Eigen::Vector2d mid = 0.5 * (plain->start + plain->end);
+    const auto px = win_->view()->projectToWidget({mid.x(), mid.y(), s.floor.z + plain->heightM / 2});
+    ASSERT_TRUE(px);
+    panel()->selectElement({});
+    QTest::mouseClick(win_->view(), Qt::LeftButton, {}, px->toPoint());
+    EXPECT_EQ(panel()->selectedElement().toStdString(), plain->id);
+    win_->view()->setMarkersVisible(true);
+    saveScreenshot(*win_, "top-view-wall-selected.png");
+}
+
+TEST_F(GuiStructure, SessionPartRoundTripThroughAProjectFile) {
+    // One correction of each kind on top of the detection, then save and load the project file.
+    const auto& s0 = structure()->current();
+    ASSERT_GE(s0.walls.size(), 3u);
+    ASSERT_TRUE(w::pushCorrection(stack(), structure(), {w::StructureCorrection::Kind::DeleteOpening, s0.openings.back().id}));
+    w::StructureCorrection split{w::StructureCorrection::Kind::SplitWall, s0.walls.back().id};
+    split.splitAtM = 0.3;
+    (void)w::pushCorrection(stack(), structure(), split); // may hit an opening; the others still count
+    const auto& o = structure()->current().openings.front();
+    w::StructureCorrection edit{w::StructureCorrection::Kind::EditOpening, o.id};
+    edit.u0 = o.u0 + 0.01; edit.u1 = o.u1; edit.z0 = o.z0; edit.z1 = o.z1 - 0.02;
+    ASSERT_TRUE(w::pushCorrection(stack(), structure(), edit));
+    scantag::project::ProjectContent content;
+    content.elements.push_back({5, "table", R"({"x":1})"}); // another part's record: left alone
+    structure()->saveTo(content);
+    fs::create_directories(kTmp);
+    const fs::path file = kTmp / "roundtrip.stproj";
+    fs::remove(file);
+    ASSERT_TRUE(scantag::project::saveProject(file, content));
+    auto loaded = scantag::project::loadProject(file);
+    ASSERT_TRUE(loaded) << loaded.error().describe();
+    w::StructureCollection copy;
+    copy.loadFrom(*loaded);
+    ASSERT_TRUE(copy.hasStructure());
+    EXPECT_EQ(copy.corrections(), structure()->corrections());
+    EXPECT_EQ(jsonOf(copy.state().detected), jsonOf(structure()->state().detected));
+    EXPECT_EQ(jsonOf(copy.current()), jsonOf(structure()->current()));
+    ASSERT_EQ(copy.current().walls.size(), structure()->current().walls.size());
+    for (std::size_t i = 0; i < copy.current().walls.size(); ++i)
+        EXPECT_EQ(copy.current().walls[i].labels.cells, structure()->current().walls[i].labels.cells) << i;
+    // Saving again replaces this part's records and keeps the other part's.
+    structure()->saveTo(*loaded);
+    EXPECT_EQ(std::count_if(loaded->elements.begin(), loaded->elements.end(), [](auto& r) { return r.type == "table"; }), 1);
+    EXPECT_EQ(loaded->elements.size(), content.elements.size());
+    // An empty project clears the part.
+    copy.loadFrom({});
+    EXPECT_FALSE(copy.hasStructure());
+    while (stack()->canUndo() && !structure()->corrections().empty()) stack()->undo();
+}

@@ -1,0 +1,135 @@
+#include "widgets/panels/StructureListModel.h"
+
+#include "widgets/shell/StructureCollection.h"
+
+#include <QBrush>
+#include <QColor>
+
+#include <set>
+
+namespace scantag::widgets {
+
+namespace {
+
+QString metres(double v) { return QString::number(v, 'f', 2); }
+
+QString shortEpc(const std::string& epc) {
+    const QString e = QString::fromStdString(epc);
+    return e.size() <= 8 ? e : QChar(0x2026) + e.right(6);
+}
+
+} // namespace
+
+StructureListModel::StructureListModel(StructureCollection* structure, QObject* parent)
+    : QAbstractTableModel(parent), structure_(structure) {
+    connect(structure, &StructureCollection::changed, this, &StructureListModel::rebuild);
+    rebuild();
+}
+
+void StructureListModel::rebuild() {
+    beginResetModel();
+    rows_.clear();
+    if (structure_ && structure_->hasStructure()) {
+        const model::StructureSection& s = structure_->current();
+        std::set<std::string> ids{"FLOOR", "CEILING"};
+        for (const auto& w : s.walls) ids.insert(w.id);
+        for (const auto& o : s.openings) ids.insert(o.id);
+        for (const auto& c : s.columns) ids.insert(c.id);
+        // What the tags did, per element; a tag whose element is gone counts as unmatched.
+        auto tagsOf = [&](const std::string& id, QString* tip) {
+            QStringList parts, tips;
+            for (const auto& t : s.tags) {
+                if (t.matched != id) continue;
+                const QString what = t.status == "matched" ? (t.change.empty() ? QObject::tr("confirmed") : QString::fromStdString(t.change))
+                                                           : QString::fromStdString(t.status + (t.change.empty() ? "" : ": " + t.change));
+                parts << shortEpc(t.epc) + QStringLiteral(": ") + what;
+                tips << QString::fromStdString(t.epc) + QStringLiteral(": ") + what;
+            }
+            if (tip) *tip = tips.join(QLatin1Char('\n'));
+            return parts.join(QStringLiteral("; "));
+        };
+        auto add = [&](StructureRowKind k, const std::string& id, QString element, QString size) {
+            Row r{k, QString::fromStdString(id), std::move(element), std::move(size), {}, {}};
+            r.tags = tagsOf(id, &r.tooltip);
+            rows_.push_back(std::move(r));
+        };
+        add(StructureRowKind::Floor, "FLOOR", tr("Floor"), tr("z %1 m").arg(s.floor.z, 0, 'f', 3));
+        add(StructureRowKind::Ceiling, "CEILING", tr("Ceiling"), tr("height %1 m").arg(s.ceiling.z - s.floor.z, 0, 'f', 3));
+        for (const auto& w : s.walls)
+            add(StructureRowKind::Wall, w.id, tr("Wall %1").arg(QString::fromStdString(w.id)),
+                tr("%1 x %2 m").arg(metres(wallLengthM(w)), metres(w.heightM)));
+        for (const auto& o : s.openings) {
+            QString size = tr("%1 x %2 m").arg(metres(o.widthM()), metres(o.heightM()));
+            if (o.kind != structure::OpeningKind::Door) size += tr(", sill %1 m").arg(metres(o.z0));
+            add(StructureRowKind::Opening, o.id,
+                tr("%1 %2 on %3").arg(QString::fromStdString(o.id), QString::fromUtf8(structure::toString(o.kind).data()),
+                                      QString::fromStdString(o.wall)),
+                size);
+        }
+        for (const auto& c : s.columns)
+            add(StructureRowKind::Column, c.id,
+                tr("Column %1 (%2)").arg(QString::fromStdString(c.id), QString::fromUtf8(structure::toString(c.kind).data())),
+                tr("%1 %2 m").arg(c.kind == structure::ColumnKind::Cylinder ? QStringLiteral("\u00d8") : tr("side"), metres(c.sizeM)));
+        for (const auto& t : s.tags) {
+            const bool gone = !t.matched.empty() && !ids.count(t.matched);
+            if (t.status != "unmatched" && !gone) continue;
+            Row r{StructureRowKind::UnmatchedTag, QString::fromStdString(t.epc),
+                  tr("Tag %1 (%2)").arg(shortEpc(t.epc), QString::fromStdString(t.element)), tr("matched nothing"), {}, {}};
+            r.tags = gone ? tr("its element %1 was removed by a correction").arg(QString::fromStdString(t.matched))
+                          : QString::fromStdString(t.change);
+            r.tooltip = QString::fromStdString(t.epc) + QStringLiteral(": ") + r.tags;
+            rows_.push_back(std::move(r));
+        }
+    }
+    endResetModel();
+}
+
+int StructureListModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : int(rows_.size()); }
+int StructureListModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : int(StructureColumn::Count); }
+
+QVariant StructureListModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.row() >= int(rows_.size())) return {};
+    const Row& r = rows_[std::size_t(index.row())];
+    const auto col = StructureColumn(index.column());
+    switch (role) {
+    case Qt::DisplayRole:
+        return col == StructureColumn::Element ? r.element : col == StructureColumn::Size ? r.size : r.tags;
+    case Qt::ToolTipRole: return r.tooltip.isEmpty() ? QVariant() : r.tooltip;
+    case Qt::ForegroundRole:
+        if (r.kind == StructureRowKind::UnmatchedTag) return QBrush(QColor(200, 90, 0));
+        return {};
+    case kIdRole: return r.id;
+    case kKindRole: return int(r.kind);
+    default: return {};
+    }
+}
+
+QVariant StructureListModel::headerData(int section, Qt::Orientation o, int role) const {
+    if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    switch (StructureColumn(section)) {
+    case StructureColumn::Element: return tr("Element");
+    case StructureColumn::Size: return tr("Size");
+    case StructureColumn::Tags: return tr("Tags");
+    default: return {};
+    }
+}
+
+int StructureListModel::rowOf(const QString& id) const {
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+        if (rows_[i].kind != StructureRowKind::UnmatchedTag && rows_[i].id == id) return int(i);
+    return -1;
+}
+
+QString StructureListModel::idAt(int row) const { return row >= 0 && row < int(rows_.size()) ? rows_[std::size_t(row)].id : QString(); }
+
+StructureRowKind StructureListModel::kindAt(int row) const {
+    return row >= 0 && row < int(rows_.size()) ? rows_[std::size_t(row)].kind : StructureRowKind::UnmatchedTag;
+}
+
+int StructureListModel::countOf(StructureRowKind kind) const {
+    int n = 0;
+    for (const auto& r : rows_) n += r.kind == kind;
+    return n;
+}
+
+} // namespace scantag::widgets

@@ -1,0 +1,271 @@
+#include "widgets/shell/StructureEdits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace scantag::widgets {
+
+using structure::CellLabel;
+using structure::LabelImage;
+using structure::Opening;
+using structure::Wall;
+
+namespace {
+
+Error bad(const std::string& what) { return makeError(ErrorCode::InvalidArgument, "structure correction: " + what); }
+
+std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return b;
+}
+
+Wall* wallOf(model::StructureSection& s, const std::string& id) {
+    for (auto& w : s.walls)
+        if (w.id == id) return &w;
+    return nullptr;
+}
+
+Eigen::Vector2d direction(const Wall& w) {
+    const Eigen::Vector2d d = w.end - w.start;
+    return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::UnitX();
+}
+
+// The room is on the left of start -> end, and the plane's normal points into it.
+void setLine(Wall& w, const Eigen::Vector2d& start, const Eigen::Vector2d& end) {
+    w.start = start;
+    w.end = end;
+    const Eigen::Vector2d d = direction(w);
+    const Eigen::Vector2d n(-d.y(), d.x());
+    w.plane = Eigen::Vector4d(n.x(), n.y(), 0.0, -n.dot(start));
+}
+
+// An opening's centre follows its rectangle: on the wall line, halfway up.
+void placeOpening(Opening& o, const Wall& w, double floorZ) {
+    const Eigen::Vector2d p = w.start + direction(w) * (0.5 * (o.u0 + o.u1));
+    o.centre = Eigen::Vector3d(p.x(), p.y(), floorZ + 0.5 * (o.z0 + o.z1));
+}
+
+// Columns [c0, c1) of a label image.
+LabelImage cropColumns(const LabelImage& img, int c0, int c1) {
+    LabelImage out;
+    out.cellM = img.cellM;
+    if (img.cells.empty()) return out;
+    c0 = std::clamp(c0, 0, img.cols);
+    c1 = std::clamp(c1, c0, img.cols);
+    out.cols = c1 - c0;
+    out.rows = img.rows;
+    out.cells.reserve(std::size_t(out.cols) * out.rows);
+    for (int r = 0; r < img.rows; ++r)
+        for (int c = c0; c < c1; ++c) out.cells.push_back(img.at(c, r));
+    return out;
+}
+
+// The merged wall's image, resampled from whichever source wall each of its cells lies on.
+LabelImage mergedLabels(const Wall& merged, const Wall& a, const Wall& b) {
+    LabelImage out;
+    const LabelImage* any = !a.labels.cells.empty() ? &a.labels : (!b.labels.cells.empty() ? &b.labels : nullptr);
+    if (!any) return out;
+    out.cellM = any->cellM;
+    out.rows = std::max(a.labels.rows, b.labels.rows);
+    out.cols = std::max(1, int(std::ceil(wallLengthM(merged) / out.cellM)));
+    out.cells.assign(std::size_t(out.cols) * out.rows, CellLabel::Unseen);
+    const Eigen::Vector2d d = direction(merged);
+    for (int c = 0; c < out.cols; ++c) {
+        const Eigen::Vector2d p = merged.start + d * ((c + 0.5) * out.cellM);
+        for (const Wall* src : {&a, &b}) {
+            const LabelImage& img = src->labels;
+            if (img.cells.empty()) continue;
+            const double u = (p - src->start).dot(direction(*src));
+            const int sc = int(std::floor(u / img.cellM));
+            if (sc < 0 || sc >= img.cols) continue;
+            for (int r = 0; r < std::min(out.rows, img.rows); ++r) out.cells[std::size_t(r) * out.cols + c] = img.at(sc, r);
+            break;
+        }
+    }
+    return out;
+}
+
+Status deleteWall(model::StructureSection& s, const std::string& id) {
+    if (!wallOf(s, id)) return bad("no wall " + id);
+    std::erase_if(s.walls, [&](const Wall& w) { return w.id == id; });
+    std::erase_if(s.openings, [&](const Opening& o) { return o.wall == id; });
+    s.labelImages.erase(id);
+    return {};
+}
+
+Status deleteOpening(model::StructureSection& s, const std::string& id) {
+    const auto before = s.openings.size();
+    std::erase_if(s.openings, [&](const Opening& o) { return o.id == id; });
+    if (s.openings.size() == before) return bad("no opening " + id);
+    return {};
+}
+
+Status mergeWalls(model::StructureSection& s, const std::string& ida, const std::string& idb) {
+    if (ida == idb) return bad("cannot merge wall " + ida + " with itself");
+    Wall* a = wallOf(s, ida);
+    Wall* b = wallOf(s, idb);
+    if (!a) return bad("no wall " + ida);
+    if (!b) return bad("no wall " + idb);
+    // One line through both, weighted by length, oriented as the first wall (room on its left).
+    const double la = wallLengthM(*a), lb = wallLengthM(*b);
+    Eigen::Vector2d d = direction(*a) * la + direction(*b) * (direction(*b).dot(direction(*a)) >= 0 ? lb : -lb);
+    d = d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : direction(*a);
+    const Eigen::Vector2d mid = (la * 0.5 * (a->start + a->end) + lb * 0.5 * (b->start + b->end)) / std::max(1e-9, la + lb);
+    double lo = 1e300, hi = -1e300;
+    for (const Eigen::Vector2d& p : {a->start, a->end, b->start, b->end}) {
+        lo = std::min(lo, (p - mid).dot(d));
+        hi = std::max(hi, (p - mid).dot(d));
+    }
+    Wall m = *a;
+    m.id = ida + "+" + idb;
+    setLine(m, mid + d * lo, mid + d * hi);
+    m.heightM = std::max(a->heightM, b->heightM);
+    m.points = a->points + b->points;
+    m.rmsM = std::max(a->rmsM, b->rmsM);
+    m.tag = !a->tag.empty() ? a->tag : b->tag;
+    m.taggedLengthM = a->taggedLengthM ? a->taggedLengthM : b->taggedLengthM;
+    m.labels = mergedLabels(m, *a, *b);
+    for (Opening& o : s.openings) {
+        if (o.wall != ida && o.wall != idb) continue;
+        const double uc = (o.centre.head<2>() - m.start).dot(d), half = 0.5 * o.widthM();
+        const double shift = uc - 0.5 * (o.u0 + o.u1); // the seen extent moves with the rectangle
+        o.u0 = uc - half;
+        o.u1 = uc + half;
+        o.seenU0 += shift;
+        o.seenU1 += shift;
+        o.wall = m.id;
+    }
+    const auto pos = std::size_t(a - s.walls.data());
+    s.walls[pos] = std::move(m);
+    s.labelImages.erase(ida);
+    s.labelImages.erase(idb);
+    std::erase_if(s.walls, [&](const Wall& w) { return w.id == idb; });
+    return {};
+}
+
+Status splitWall(model::StructureSection& s, const std::string& id, double atM) {
+    Wall* w = wallOf(s, id);
+    if (!w) return bad("no wall " + id);
+    const double len = wallLengthM(*w);
+    if (!(atM > 0.05 && atM < len - 0.05))
+        return bad("split point " + fmt(atM) + " m lies outside wall " + id + " (0.05.." + fmt(len - 0.05) + " m)");
+    for (const Opening& o : s.openings)
+        if (o.wall == id && atM > o.u0 && atM < o.u1) return bad("split point " + fmt(atM) + " m of wall " + id + " lies inside opening " + o.id);
+    const Eigen::Vector2d d = direction(*w), cut = w->start + d * atM;
+    Wall first = *w, second = *w;
+    first.id = id + ".1";
+    second.id = id + ".2";
+    setLine(first, w->start, cut);
+    setLine(second, cut, w->end);
+    first.tag = second.tag = {}; // the wall's tag described the whole wall, not either piece
+    first.taggedLengthM = second.taggedLengthM = std::nullopt;
+    const double frac = atM / len;
+    first.points = std::size_t(double(w->points) * frac);
+    second.points = w->points - first.points;
+    const int col = w->labels.cellM > 0 ? int(std::lround(atM / w->labels.cellM)) : 0;
+    first.labels = cropColumns(w->labels, 0, col);
+    second.labels = cropColumns(w->labels, col, w->labels.cols);
+    for (Opening& o : s.openings) {
+        if (o.wall != id) continue;
+        if (o.u1 <= atM) {
+            o.wall = first.id;
+        } else {
+            o.wall = second.id;
+            o.u0 -= atM;
+            o.u1 -= atM;
+            o.seenU0 -= atM;
+            o.seenU1 -= atM;
+        }
+    }
+    const auto pos = std::size_t(w - s.walls.data());
+    s.labelImages.erase(id);
+    s.walls[pos] = std::move(first);
+    s.walls.insert(s.walls.begin() + std::ptrdiff_t(pos) + 1, std::move(second));
+    return {};
+}
+
+Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
+    Opening* o = nullptr;
+    for (auto& x : s.openings)
+        if (x.id == c.element) o = &x;
+    if (!o) return bad("no opening " + c.element);
+    const Wall* w = findWall(s, o->wall);
+    if (!w) return bad("opening " + c.element + " lies on wall " + o->wall + ", which no longer exists");
+    const double len = wallLengthM(*w), tol = 1e-6;
+    if (!(c.u0 >= -tol && c.u1 <= len + tol && c.u1 - c.u0 >= 0.01))
+        return bad("opening " + c.element + ": " + fmt(c.u0) + ".." + fmt(c.u1) + " m does not fit along wall " + w->id + " (0.." +
+                   fmt(len) + " m)");
+    if (!(c.z0 >= -tol && c.z1 <= w->heightM + tol && c.z1 - c.z0 >= 0.01))
+        return bad("opening " + c.element + ": " + fmt(c.z0) + ".." + fmt(c.z1) + " m does not fit the wall's height (0.." +
+                   fmt(w->heightM) + " m)");
+    o->u0 = c.u0;
+    o->u1 = c.u1;
+    o->z0 = c.z0;
+    o->z1 = c.z1;
+    placeOpening(*o, *w, s.floor.z);
+    return {};
+}
+
+} // namespace
+
+std::string_view toString(StructureCorrection::Kind k) {
+    switch (k) {
+    case StructureCorrection::Kind::DeleteWall: return "delete-wall";
+    case StructureCorrection::Kind::DeleteOpening: return "delete-opening";
+    case StructureCorrection::Kind::MergeWalls: return "merge-walls";
+    case StructureCorrection::Kind::SplitWall: return "split-wall";
+    case StructureCorrection::Kind::EditOpening: return "edit-opening";
+    }
+    return "?";
+}
+
+std::string describe(const StructureCorrection& c) {
+    switch (c.kind) {
+    case StructureCorrection::Kind::DeleteWall: return "Delete wall " + c.element;
+    case StructureCorrection::Kind::DeleteOpening: return "Delete opening " + c.element;
+    case StructureCorrection::Kind::MergeWalls: return "Merge walls " + c.element + " and " + c.other;
+    case StructureCorrection::Kind::SplitWall: return "Split wall " + c.element + " at " + fmt(c.splitAtM) + " m";
+    case StructureCorrection::Kind::EditOpening:
+        return "Edit opening " + c.element + " (" + fmt(c.u1 - c.u0) + " x " + fmt(c.z1 - c.z0) + " m)";
+    }
+    return {};
+}
+
+Status applyCorrection(model::StructureSection& s, const StructureCorrection& c) {
+    model::StructureSection copy = s;
+    Status st;
+    switch (c.kind) {
+    case StructureCorrection::Kind::DeleteWall: st = deleteWall(copy, c.element); break;
+    case StructureCorrection::Kind::DeleteOpening: st = deleteOpening(copy, c.element); break;
+    case StructureCorrection::Kind::MergeWalls: st = mergeWalls(copy, c.element, c.other); break;
+    case StructureCorrection::Kind::SplitWall: st = splitWall(copy, c.element, c.splitAtM); break;
+    case StructureCorrection::Kind::EditOpening: st = editOpening(copy, c); break;
+    }
+    if (!st) return st;
+    s = std::move(copy);
+    return {};
+}
+
+Result<model::StructureSection> applyCorrections(model::StructureSection detected, std::span<const StructureCorrection> list) {
+    for (const auto& c : list)
+        if (auto st = applyCorrection(detected, c); !st) return st.error();
+    return detected;
+}
+
+const structure::Wall* findWall(const model::StructureSection& s, const std::string& id) {
+    for (const auto& w : s.walls)
+        if (w.id == id) return &w;
+    return nullptr;
+}
+
+const structure::Opening* findOpening(const model::StructureSection& s, const std::string& id) {
+    for (const auto& o : s.openings)
+        if (o.id == id) return &o;
+    return nullptr;
+}
+
+double wallLengthM(const structure::Wall& w) { return (w.end - w.start).norm(); }
+
+} // namespace scantag::widgets
