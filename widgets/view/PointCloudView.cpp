@@ -7,6 +7,7 @@
 #include "widgets/view/MarkerLayer.h"
 #include "widgets/view/ScanLayer.h"
 #include "widgets/view/TargetLayer.h"
+#include "widgets/view/StructureLayer.h"
 
 #include <QElapsedTimer>
 #include <QEvent>
@@ -47,6 +48,7 @@ struct PointCloudView::Impl {
     vtkSmartPointer<vtkRenderer> overlay; // markers, drawn over the clouds with the same camera
     std::unique_ptr<MarkerLayer> markers;
     std::unique_ptr<TargetLayer> targets;
+    std::unique_ptr<StructureLayer> structure;
     WId boundWindowId = 0;
     QPointer<QWindow> watchedSurface; // our native QWindow, to hear before X destroys it
 
@@ -180,6 +182,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QWidget(parent), d_(std::make_
     d_->overlay->InteractiveOff();
     d_->markers = std::make_unique<MarkerLayer>(d_->overlay);
     d_->targets = std::make_unique<TargetLayer>(d_->overlay);
+    d_->structure = std::make_unique<StructureLayer>(d_->renderer, d_->overlay);
     d_->window = vtkSmartPointer<vtkRenderWindow>::New();
     d_->window->SetNumberOfLayers(2);
     d_->window->AddRenderer(d_->renderer);
@@ -217,6 +220,7 @@ PointCloudView::~PointCloudView() {
     d_->layers.clear();
     d_->markers.reset();
     d_->targets.reset();
+    d_->structure.reset();
     if (d_->boundWindowId) d_->window->Finalize();
 }
 
@@ -250,6 +254,7 @@ void PointCloudView::setScans(std::vector<std::shared_ptr<const Scan>> scans) {
     if (wasEmpty) { // the origin moved
         d_->markers->setMarkers(d_->markers->markers(), d_->viewOrigin);
         d_->targets->setGlyphs(d_->targets->glyphs(), d_->viewOrigin);
+        d_->structure->setScene(d_->structure->scene(), d_->viewOrigin);
     }
     if (wasEmpty && d_->totalPoints() > 0) fitAll();
     update();
@@ -268,6 +273,17 @@ void PointCloudView::setTargetGlyphs(std::vector<TargetGlyph> glyphs) {
 }
 
 const std::vector<TargetGlyph>& PointCloudView::targetGlyphs() const { return d_->targets->glyphs(); }
+void PointCloudView::setStructureScene(StructureScene scene) {
+    if (d_->totalPoints() == 0 && d_->markers->markers().empty() && !scene.shapes.empty() && !scene.shapes[0].outline.empty())
+        d_->viewOrigin = scene.shapes[0].outline[0];
+    d_->structure->setScene(std::move(scene), d_->viewOrigin);
+    update();
+}
+
+void PointCloudView::setHighlightedStructure(const QString& id) {
+    d_->structure->setHighlighted(id);
+    update();
+}
 
 const std::vector<Marker>& PointCloudView::markers() const { return d_->markers->markers(); }
 
