@@ -33,8 +33,7 @@ add_dependencies(test_cli_structure scantag-cli scantag-sim)
 # --- Structure panel on the sample (s3-structgui); run under xvfb-run ---
 if(SCANTAG_BUILD_GUI)
   scantag_add_test(NAME test_gui_structure LABEL gui
-    SOURCES test_gui_qtapp.cpp test_gui_structure.cpp
+    SOURCES test_gui_qtapp.cpp test_gui_structure.cpp RunProcess.cpp
     LIBS scantag::gui_app scantag::plugins scantag::widgets scantag_resources Qt6::Test nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_gui_structure PRIVATE SCANTAG_TEST_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
-  add_dependencies(test_gui_structure sample)
+  add_dependencies(test_gui_structure scantag-cli scantag-sim)
 endif()

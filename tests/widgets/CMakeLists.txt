@@ -16,3 +16,8 @@ scantag_add_test(NAME test_widgets_params LABEL gui
 scantag_add_test(NAME test_widgets_tags LABEL gui
   SOURCES test_tags_panel.cpp ViewTestScene.cpp QtAppEnvironment.cpp
   LIBS scantag::widgets Qt6::Test)
+
+# Structure corrections and their project records on a hand-made room (s3-structgui).
+scantag_add_test(NAME test_widgets_structure LABEL gui
+  SOURCES test_structure_edits.cpp QtAppEnvironment.cpp
+  LIBS scantag::widgets)

@@ -69,7 +69,7 @@ LabelImage mergedLabels(const Wall& merged, const Wall& a, const Wall& b) {
     if (!any) return out;
     out.cellM = any->cellM;
     out.rows = std::max(a.labels.rows, b.labels.rows);
-    out.cols = std::max(1, int(std::ceil(wallLengthM(merged) / out.cellM)));
+    out.cols = std::max(1, int(std::ceil(wallLengthM(merged) / out.cellM - 1e-6))); // as the labeller, minus rounding noise
     out.cells.assign(std::size_t(out.cols) * out.rows, CellLabel::Unseen);
     const Eigen::Vector2d d = direction(merged);
     for (int c = 0; c < out.cols; ++c) {

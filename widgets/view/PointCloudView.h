@@ -22,6 +22,9 @@
 //
 // Markers (setMarkers): labelled points drawn over the clouds (never hidden by them), e.g. RFID
 // inventory items; one may be highlighted, and flyToMarker moves the camera to one.
+//
+// Structure (setStructureScene): the room's floor, ceiling and walls as translucent patches and
+// its openings as coloured frames (StructureLayer); one element may be highlighted.
 #include "core/geometry/Scan.h"
 #include "core/view/Colouring.h"
 #include "widgets/view/Marker.h"

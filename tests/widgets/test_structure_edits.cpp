@@ -1,0 +1,173 @@
+// Manual corrections of a structure on a hand-made room with known geometry: split and merge give
+// the wall back, openings follow their wall, bad corrections are refused naming the element and
+// change nothing, and the project records (label images run-length coded) round-trip exactly,
+// including a malformed image that is dropped rather than trusted.
+#include "core/model/StructureJson.h"
+#include "widgets/shell/StructureCollection.h"
+#include "widgets/shell/StructureEdits.h"
+
+#include <gtest/gtest.h>
+
+using namespace scantag;
+using namespace scantag::widgets;
+using structure::CellLabel;
+
+namespace {
+
+// A 4 m x 3 m room, 2.5 m high, floor at z = 0.1; wall W1 along y = 0 with a door O1 at 1.0..1.9 m.
+model::StructureSection room() {
+    model::StructureSection s;
+    s.floor.z = 0.1;
+    s.ceiling.z = 2.6;
+    s.polygon = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+    const Eigen::Vector2d c[4] = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+    for (int i = 0; i < 4; ++i) {
+        structure::Wall w;
+        w.id = "W" + std::to_string(i + 1);
+        w.start = c[i];
+        w.end = c[(i + 1) % 4];
+        const Eigen::Vector2d d = (w.end - w.start).normalized(), n(-d.y(), d.x());
+        w.plane = {n.x(), n.y(), 0, -n.dot(w.start)};
+        w.heightM = 2.5;
+        w.labels.cellM = 0.1;
+        w.labels.cols = int(std::ceil((w.end - w.start).norm() / 0.1 - 1e-9));
+        w.labels.rows = 25;
+        for (int r = 0; r < w.labels.rows; ++r)
+            for (int col = 0; col < w.labels.cols; ++col)
+                w.labels.cells.push_back(CellLabel((r * 7 + col * 3 + i) % 4));
+        s.walls.push_back(w);
+    }
+    structure::Opening o;
+    o.id = "O1";
+    o.wall = "W1";
+    o.kind = structure::OpeningKind::Door;
+    o.u0 = 1.0, o.u1 = 1.9, o.z0 = 0, o.z1 = 2.1;
+    o.seenU0 = o.u0, o.seenU1 = o.u1, o.seenZ0 = o.z0, o.seenZ1 = o.z1;
+    o.centre = {1.45, 0, 0.1 + 1.05};
+    s.openings.push_back(o);
+    return s;
+}
+
+StructureCorrection make(StructureCorrection::Kind k, std::string e, std::string other = {}) {
+    StructureCorrection c;
+    c.kind = k;
+    c.element = std::move(e);
+    c.other = std::move(other);
+    return c;
+}
+
+std::string jsonOf(const model::StructureSection& s) { return model::detail::structureToJson(s).dump(); }
+
+} // namespace
+
+TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
+    const auto s0 = room();
+    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
+    split.splitAtM = 2.5;
+    auto s = s0;
+    ASSERT_TRUE(applyCorrection(s, split));
+    ASSERT_EQ(s.walls.size(), 5u);
+    const auto* a = findWall(s, "W1.1");
+    const auto* b = findWall(s, "W1.2");
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(s.walls[0].id, "W1.1"); // in place, polygon order kept
+    EXPECT_EQ(s.walls[1].id, "W1.2");
+    EXPECT_NEAR(wallLengthM(*a), 2.5, 1e-12);
+    EXPECT_EQ(a->labels.cols, 25);
+    EXPECT_EQ(b->labels.cols, 15);
+    EXPECT_EQ(findOpening(s, "O1")->wall, "W1.1"); // the door lies before the cut
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1.1", "W1.2")));
+    const auto* m = findWall(s, "W1.1+W1.2");
+    ASSERT_NE(m, nullptr);
+    EXPECT_LT((m->start - s0.walls[0].start).norm(), 1e-9);
+    EXPECT_LT((m->end - s0.walls[0].end).norm(), 1e-9);
+    EXPECT_LT((m->plane - s0.walls[0].plane).norm(), 1e-9);
+    EXPECT_EQ(m->labels.cells, s0.walls[0].labels.cells);
+    const auto* o = findOpening(s, "O1");
+    EXPECT_EQ(o->wall, m->id);
+    EXPECT_NEAR(o->u0, 1.0, 1e-9);
+}
+
+TEST(StructureEdits, OpeningsBeyondTheCutMoveToTheSecondPiece) {
+    auto s = room();
+    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
+    split.splitAtM = 0.5;
+    ASSERT_TRUE(applyCorrection(s, split));
+    const auto* o = findOpening(s, "O1");
+    EXPECT_EQ(o->wall, "W1.2");
+    EXPECT_NEAR(o->u0, 0.5, 1e-12);
+    EXPECT_NEAR(o->u1, 1.4, 1e-12);
+}
+
+TEST(StructureEdits, BadCorrectionsAreRefusedAndChangeNothing) {
+    const auto s0 = room();
+    auto s = s0;
+    auto inDoor = make(StructureCorrection::Kind::SplitWall, "W1");
+    inDoor.splitAtM = 1.5;
+    auto st = applyCorrection(s, inDoor);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.error().message.find("inside opening O1"), std::string::npos) << st.error().message;
+    auto outside = make(StructureCorrection::Kind::SplitWall, "W2");
+    outside.splitAtM = 3.5; // W2 is 3 m long
+    EXPECT_FALSE(applyCorrection(s, outside));
+    EXPECT_FALSE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1", "W1")));
+    EXPECT_FALSE(applyCorrection(s, make(StructureCorrection::Kind::DeleteOpening, "O9")));
+    auto tall = make(StructureCorrection::Kind::EditOpening, "O1");
+    tall.u0 = 1.0, tall.u1 = 1.9, tall.z0 = 0, tall.z1 = 2.6; // above the 2.5 m wall
+    st = applyCorrection(s, tall);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.error().message.find("O1"), std::string::npos);
+    EXPECT_EQ(jsonOf(s), jsonOf(s0));
+}
+
+TEST(StructureEdits, DeletingAWallTakesItsOpeningsAndEditMovesTheCentre) {
+    auto s = room();
+    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
+    edit.u0 = 2.0, edit.u1 = 3.0, edit.z0 = 0.9, edit.z1 = 2.0;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    const auto* o = findOpening(s, "O1");
+    EXPECT_NEAR(o->centre.x(), 2.5, 1e-12);
+    EXPECT_NEAR(o->centre.z(), 0.1 + 1.45, 1e-12);
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteWall, "W1")));
+    EXPECT_EQ(s.walls.size(), 3u);
+    EXPECT_TRUE(s.openings.empty());
+}
+
+TEST(StructureEdits, ProjectRecordsRoundTripAndReplayCorrections) {
+    StructureCollection a;
+    StructureState st;
+    st.present = true;
+    st.detected = room();
+    st.source = "test";
+    a.setState(st);
+    auto split = make(StructureCorrection::Kind::SplitWall, "W3");
+    split.splitAtM = 1.0;
+    ASSERT_TRUE(a.addCorrection(split));
+    ASSERT_TRUE(a.addCorrection(make(StructureCorrection::Kind::DeleteOpening, "O1")));
+    EXPECT_FALSE(a.addCorrection(make(StructureCorrection::Kind::DeleteOpening, "O1"))); // already gone
+    EXPECT_EQ(a.corrections().size(), 2u);
+    project::ProjectContent content;
+    a.saveTo(content);
+    EXPECT_EQ(content.corrections.size(), 2u);
+    EXPECT_EQ(content.corrections[1].type, "delete-opening");
+    EXPECT_EQ(content.corrections[1].elementId, 100000); // the detected opening's record
+    EXPECT_EQ(content.corrections[0].elementId, 1002);   // W3, the third wall
+    StructureCollection b;
+    b.loadFrom(content);
+    EXPECT_EQ(b.corrections(), a.corrections());
+    EXPECT_EQ(jsonOf(b.current()), jsonOf(a.current()));
+    for (std::size_t i = 0; i < a.state().detected.walls.size(); ++i)
+        EXPECT_EQ(b.state().detected.walls[i].labels.cells, a.state().detected.walls[i].labels.cells);
+    // A wall record whose runs do not add up loses its image, not the wall; nothing is over-allocated.
+    for (auto& r : content.elements)
+        if (r.id == 1000) {
+            const auto pos = r.json.find("\"runs\":[");
+            ASSERT_NE(pos, std::string::npos);
+            r.json.insert(pos + 8, "2,999999999999,");
+        }
+    StructureCollection c;
+    c.loadFrom(content);
+    ASSERT_EQ(c.state().detected.walls.size(), 4u);
+    EXPECT_TRUE(c.state().detected.walls[0].labels.cells.empty());
+    EXPECT_FALSE(c.state().detected.walls[1].labels.cells.empty());
+}
