@@ -284,6 +284,7 @@ void MainWindow::wireSession() {
     new widgets::TagMarkerLink(tagsPanel_, view_); // owned by the panel: tag markers, selection, fly-to
     registrationPanel_->attach(scans_, view_, undoStack_, runner_.get());
     connect(registrationPanel_, &widgets::RegistrationPanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
+    connect(scans_, &widgets::ScanCollection::poseChanged, this, [this] { scansPanel_->setScans(scans_->scans()); });
     connect(runner_.get(), &widgets::TaskRunner::taskFinished, this,
             [this](widgets::TaskRunner::TaskId, const QString& name, bool ok, bool cancelled, const QString& message) {
                 if (cancelled)

@@ -32,6 +32,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 using namespace scantag;
 using namespace scantag::widgets;
@@ -278,7 +280,11 @@ TEST(RegistrationPanel, SwappedTargetsAreFlaggedAndExcludedOnRequest) {
     const auto& solve = *panel.collection()->lastSolve();
     for (const auto& x : solve.result.residuals)
         if (x.flagged) flagged << QString::fromStdString(x.target + "@" + solve.scanOrder[x.scan]);
-    EXPECT_TRUE(flagged.contains("T1@scan_02") || flagged.contains("T2@scan_02")) << flagged.join(",").toStdString();
+    std::ostringstream why;
+    for (const auto& sc : solve.result.scans) why << sc.name << (sc.registered ? " registered; " : " NOT registered: " + sc.reason + "; ");
+    for (const auto& x : solve.result.residuals)
+        why << x.target << "@" << solve.scanOrder[x.scan] << " d=" << x.dM.norm() * 1000 << " loo=" << (x.looM ? *x.looM * 1000 : -1.0) << "; ";
+    EXPECT_TRUE(flagged.contains("T1@scan_02") || flagged.contains("T2@scan_02")) << flagged.join(",").toStdString() << " " << why.str();
     EXPECT_FALSE(panel.warnings().isEmpty());
     const int beforeExclusions = s.stack.index();
     ASSERT_TRUE(panel.excludeFlagged());
@@ -308,17 +314,21 @@ TEST(RegistrationPanel, AClickOnABareWallIsRefusedWithTheReason) {
     const Room& r = sampleRoom();
     Session s(r);
     RegistrationPanel& panel = *s.panel;
-    // The middle of the longest wall, 1.5 m up, at least 0.5 m from every target.
-    const auto& walls = r.scene.walls;
-    const auto w = std::max_element(walls.begin(), walls.end(), [](const auto& a, const auto& b) {
-        return (a.end - a.start).norm() < (b.end - b.start).norm();
-    });
-    const Eigen::Vector2d mid = (w->start + w->end) / 2;
-    const Eigen::Vector3d onWall(mid.x(), mid.y(), 1.5);
-    for (const auto& t : r.scene.targets) ASSERT_GT((t.centre - onWall).norm(), 0.5);
-    const Eigen::Vector3d local = r.scene.scanners[0].worldFromScan.inverse() * onWall;
-    const std::size_t idx = nearestPoint(s.scan(0).cloud, local);
-    ASSERT_LT((s.scan(0).cloud.pointD(idx) - local).norm(), 0.1); // the wall is really there
+    // A point of scan 0 on a wall (within 1 cm of a wall plane, 1 to 2 m up) at least 0.6 m from
+    // every target: a plane, or a poster or window on it, never a sphere.
+    const Eigen::Isometry3d w0 = r.scene.scanners[0].worldFromScan;
+    std::optional<std::size_t> found;
+    const Cloud& cloud = s.scan(0).cloud;
+    for (std::size_t i = 0; i < cloud.size() && !found; i += 97) {
+        const Eigen::Vector3d w = w0 * cloud.pointD(i);
+        if (w.z() < 1.0 || w.z() > 2.0) continue;
+        bool onWall = false, nearTarget = false;
+        for (const auto& wall : r.scene.walls) onWall = onWall || std::abs(wall.plane.head<3>().dot(w) + wall.plane.w()) < 0.01;
+        for (const auto& t : r.scene.targets) nearTarget = nearTarget || (t.centre - w).norm() < 0.6;
+        if (onWall && !nearTarget) found = i;
+    }
+    ASSERT_TRUE(found.has_value()) << "no wall point in scan 0";
+    const std::size_t idx = *found;
     EXPECT_FALSE(panel.pickPoint(0, idx));
     EXPECT_TRUE(panel.collection()->picks().empty());
     EXPECT_EQ(s.stack.count(), 0);

@@ -319,12 +319,12 @@ void RegistrationPanel::refreshResults() {
         return;
     }
     const auto& r = solve->result;
-    int registered = 0;
-    for (const auto& s : r.scans) registered += s.registered;
+    int registered = 0; // besides the reference
+    for (std::size_t i = 1; i < r.scans.size(); ++i) registered += r.scans[i].registered;
     summary_->setText(tr("<b>RMS %1 mm</b> over the targets; %2 of %3 scans registered into %4 (%5, redundancy %6).")
                           .arg(mmText(r.rmsM, 2))
                           .arg(registered)
-                          .arg(r.scans.size())
+                          .arg(r.scans.size() - 1)
                           .arg(QString::fromStdString(solve->scanOrder.front()))
                           .arg(r.adjusted ? tr("network adjustment") : tr("pairwise chaining"))
                           .arg(r.degreesOfFreedom));
