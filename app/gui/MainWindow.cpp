@@ -288,6 +288,7 @@ void MainWindow::wireSession() {
     structurePanel_->attach(runner_.get(), undoStack_, scans_, tagsPanel_->collection());
     new widgets::StructureViewLink(structurePanel_, view_, tagsPanel_); // owned by the panel: overlays, selection
     connect(structurePanel_, &widgets::StructurePanel::logMessage, logPanel_, &widgets::LogPanel::addMessage);
+    connect(scans_, &widgets::ScanCollection::poseChanged, this, [this] { scansPanel_->setScans(scans_->scans()); });
     connect(runner_.get(), &widgets::TaskRunner::taskFinished, this,
             [this](widgets::TaskRunner::TaskId, const QString& name, bool ok, bool cancelled, const QString& message) {
                 if (cancelled)
