@@ -208,3 +208,18 @@ TEST_F(CliRegister, RunKeepsPosesUncertaintyAndIcpInModelJson) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("voxel_m"), std::string::npos) << r.err;
 }
+
+TEST_F(CliRegister, TargetKindIsCheckedAndSphereIsTheDefault) {
+    // An unknown kind is refused before anything is read, naming the option.
+    auto bad = run({"--picks", (kDir / "picks.csv").string(), "--out", (kDir / "kind.json").string(), "--target", "triangle"});
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("--target"), std::string::npos) << bad.err;
+    // Saying "sphere" gives exactly the default run's poses.
+    auto named = run({"--picks", (kDir / "picks.csv").string(), "--out", (kDir / "kind_sphere.json").string(), "--target", "sphere"});
+    ASSERT_EQ(named.exitCode, 0) << named.err;
+    auto plain = run({"--picks", (kDir / "picks.csv").string(), "--out", (kDir / "kind_default.json").string()});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const json a = json::parse(readText(kDir / "kind_sphere.json")), b = json::parse(readText(kDir / "kind_default.json"));
+    EXPECT_EQ(a["scans"], b["scans"]);
+    EXPECT_DOUBLE_EQ(a["rms_m"].get<double>(), b["rms_m"].get<double>());
+}
