@@ -128,6 +128,11 @@ set(core_registration_sources
   registration/RegistrationReport.cpp
 )
 
+# --- poses.json reader (s3-structcore): `detect --poses` ---
+set(core_poses_sources
+  registration/PosesFile.cpp
+)
+
 # --- project (h-project): the .stproj file, SQLite + zstd point chunks ---
 set(core_project_sources
   project/PointCodec.cpp
@@ -153,6 +158,7 @@ set(core_structure_sources
   structure/ColumnDetector.cpp
   structure/TagRefinement.cpp
   structure/StructureDetector.cpp
+  structure/TopView.cpp
   model/StructureJson.cpp
 )
 if(SCANTAG_FUZZ)
@@ -161,7 +167,7 @@ endif()
 
 add_library(scantag_core STATIC
   ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources}
-  ${core_registration_sources} ${core_project_sources} ${core_structure_sources})
+  ${core_registration_sources} ${core_poses_sources} ${core_project_sources} ${core_structure_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CLI {
@@ -22,17 +23,34 @@ namespace rfid { struct TagRecord; }
 
 namespace scantag::cli {
 
+// `--param SET.NAME=VALUE`, one option for every stage (main.cpp owns it); each stage takes the
+// assignments of its own sets (StageParams.cpp).
+struct StageParams {
+    std::vector<std::string> assignments;
+    // "NAME=VALUE" of the assignments to `set`.
+    std::vector<std::string> of(std::string_view set) const;
+    // The assignments to every set but `set`, whole.
+    std::vector<std::string> without(std::string_view set) const;
+};
+void addStageParams(CLI::App& cmd, StageParams& params, const std::string& sets);
+
 // Registration flags shared by `register` and `run` (RegisterCommand.cpp).
 struct RegistrationFlags {
     bool icp = false, noSnap = false, noAdjust = false, excludeFlagged = false;
     std::optional<double> targetRadiusM;
-    std::vector<std::string> exclude, params;
+    std::vector<std::string> exclude;
     std::optional<std::string> reportDir;
 };
 void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& flags);
-// Reads the picks, registers, prints warnings to stderr, writes the report when asked.
-Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans, const std::string& picksFile,
-                                                         const RegistrationFlags& flags, const TaskContext& ctx);
+// Registers from parsed picks with the registration sets of `params` (target_fit,
+// network_adjustment, target_qa, icp); prints warnings to stderr, writes the report when asked.
+Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans,
+                                                         const std::vector<registration::Pick>& picks,
+                                                         const RegistrationFlags& flags, const std::vector<std::string>& params,
+                                                         const TaskContext& ctx);
+// Imports every file through the application's importers; scan names must be unique.
+// `command` names the caller in errors ("run", "register", "detect").
+Result<std::vector<Scan>> importScans(const std::vector<std::string>& files, const std::string& command, const TaskContext& ctx);
 
 struct RegisterOptions {
     std::vector<std::string> scans;
@@ -41,7 +59,7 @@ struct RegisterOptions {
     bool propose = false;
     RegistrationFlags flags;
 };
-int runRegister(const RegisterOptions& options);
+int runRegister(const RegisterOptions& options, const StageParams& params);
 
 int runInfo(const std::vector<std::string>& files);
 
@@ -54,16 +72,30 @@ struct RunOptions {
     RegistrationFlags registration;
     bool detect = false;               // run the structure stage
 };
-int runPipeline(const RunOptions& options);
+int runPipeline(const RunOptions& options, const StageParams& params);
+
+// `detect SCAN... [--poses poses.json] [--tags tags.csv] --out model.json` (DetectCommand.cpp):
+// the structure stage alone, on scans placed by poses.json (or by their own file poses).
+struct DetectOptions {
+    std::vector<std::string> scans;
+    std::optional<std::string> poses;
+    std::optional<std::string> tags;
+    std::string out; // model.json; label PNGs go to its folder's structure/
+};
+int runDetect(const DetectOptions& options, const StageParams& params);
 
 // `project info FILE`: a JSON summary (scans, points, element counts, schema version) on stdout.
 int runProjectInfo(const std::string& file);
 
-// `run --detect` (DetectStage.cpp): structure detection into model.structure, label PNGs into
-// OUT/structure/. Returns 0, or 1 after printing the error.
+// The structure stage of `run --detect` and `detect` (DetectStage.cpp): detection on the scans
+// placed by model.scans' poses into model.structure, label PNGs into OUT/structure/. params are
+// the structure set's "NAME=VALUE". Returns 0, or 1 after printing the error.
 int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
                    const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
-                   const TaskContext& ctx);
+                   const TaskContext& ctx, const std::string& command = "run");
+
+// file as model.json records it: relative to dir where possible, else absolute (RunCommand.cpp).
+std::string relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir);
 
 // One line on stderr, the CLI's failure format.
 void printError(const std::string& message);

@@ -3,6 +3,7 @@
 
 #include "core/model/Model.h"
 #include "core/structure/StructureDetector.h"
+#include "core/structure/TopView.h"
 
 #include <cstdio>
 #include <iostream>
@@ -11,10 +12,10 @@ namespace scantag::cli {
 
 int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
                    const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
-                   const TaskContext& ctx) {
+                   const TaskContext& ctx, const std::string& command) {
     ParameterSet set = structure::structureParameters();
     for (const auto& a : params)
-        if (auto st = set.assign(a); !st) { printError("scantag-cli run: --param " + a + ": " + st.error().message); return 1; }
+        if (auto st = set.assign(a); !st) { printError("scantag-cli " + command + ": --param structure." + a + ": " + st.error().message); return 1; }
     for (std::size_t i = 0; i < scans.size(); ++i)
         if (model.scans[i].worldFromScan) scans[i].worldFromScan = *model.scans[i].worldFromScan;
     auto res = structure::detectStructure(scans, set, tags, ctx);
@@ -23,12 +24,13 @@ int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>&
     const auto dir = std::filesystem::path(outDir) / "structure";
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) { printError("scantag-cli run: " + dir.string() + ": cannot create folder: " + ec.message()); return 1; }
+    if (ec) { printError("scantag-cli " + command + ": " + dir.string() + ": cannot create folder: " + ec.message()); return 1; }
     for (const auto& w : res->walls) {
         const auto png = dir / (w.id + "_labels.png");
         if (auto st = structure::writeLabelImagePng(png, w, res->openings); !st) { printError(st.error().describe()); return 1; }
         section.labelImages[w.id] = "structure/" + png.filename().string();
     }
+    if (auto st = structure::writeTopViewPng(dir / "topview.png", *res); !st) { printError(st.error().describe()); return 1; }
     model.structure = std::move(section);
     std::size_t matched = 0, unmatched = 0;
     for (const auto& t : res->tags) {

@@ -22,19 +22,17 @@ void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
     cmd.add_flag("--no-adjust", f.noAdjust, "Greedy pairwise chaining only (no network adjustment)");
     cmd.add_option("--exclude", f.exclude, "Leave a target out: T3 (every scan) or T3@scan_01 (one observation)");
     cmd.add_flag("--exclude-flagged", f.excludeFlagged, "Leave out the observations flagged by leave-one-out and solve again");
-    cmd.add_option("--param", f.params,
-                   "SET.NAME=VALUE for the sets target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md) and, with run --detect, structure (docs/formats/model-json.md)");
     cmd.add_option("--report", f.reportDir, "Write report.html, topview.png, picks.csv, residuals.csv here");
 }
 
-Result<registration::RegistrationOptions> registrationOptions(const RegistrationFlags& f) {
+Result<registration::RegistrationOptions> registrationOptions(const RegistrationFlags& f, const std::vector<std::string>& params) {
     std::map<std::string, ParameterSet> sets;
     for (auto s : {registration::targetFitParameters(), registration::adjustParameters(), registration::qaParameters(),
                    registration::icpParameters()})
         sets.emplace(s.name(), s);
     if (f.targetRadiusM)
         if (auto st = sets["target_fit"].set("target_radius_m", *f.targetRadiusM); !st) return st.error();
-    for (const auto& a : f.params) {
+    for (const auto& a : params) {
         const auto dot = a.find('.');
         if (dot == std::string::npos || !sets.count(a.substr(0, dot)))
             return makeError(ErrorCode::InvalidArgument, "scantag-cli: --param " + a +
@@ -56,13 +54,13 @@ Result<registration::RegistrationOptions> registrationOptions(const Registration
     return o;
 }
 
-Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans, const std::string& picksFile,
-                                                         const RegistrationFlags& f, const TaskContext& ctx) {
-    auto picks = registration::readPicksCsv(picksFile);
-    if (!picks) return picks.error();
-    auto opt = registrationOptions(f);
+Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans,
+                                                         const std::vector<registration::Pick>& picks,
+                                                         const RegistrationFlags& f, const std::vector<std::string>& params,
+                                                         const TaskContext& ctx) {
+    auto opt = registrationOptions(f, params);
     if (!opt) return opt.error();
-    auto res = registration::registerScans(scans, *picks, *opt, ctx);
+    auto res = registration::registerScans(scans, picks, *opt, ctx);
     if (!res) return res.error();
     for (const auto& w : res->warnings) std::cerr << w << '\n';
     for (const auto& s : res->scans)
@@ -89,7 +87,7 @@ Result<std::vector<Scan>> importScans(const std::vector<std::string>& files, con
     return scans;
 }
 
-int runRegister(const RegisterOptions& opt) {
+int runRegister(const RegisterOptions& opt, const StageParams& params) {
     TaskContext ctx;
     ctx.log = [](LogLevel level, std::string_view msg) {
         if (level >= LogLevel::Warning) std::cerr << msg << '\n';
@@ -108,7 +106,9 @@ int runRegister(const RegisterOptions& opt) {
         if (!opt.picks) return 0;
     }
     if (!opt.picks) { printError("scantag-cli register: --picks is required unless --propose is given"); return 1; }
-    auto res = runRegistration(*scans, *opt.picks, opt.flags, ctx);
+    auto picks = registration::readPicksCsv(*opt.picks);
+    if (!picks) { printError(picks.error().describe()); return 1; }
+    auto res = runRegistration(*scans, *picks, opt.flags, params.assignments, ctx);
     if (!res) { printError(res.error().describe()); return 1; }
     if (opt.out)
         if (auto st = registration::writeTextFile(*opt.out, registration::posesJson(*res), "scantag-cli register"); !st) {

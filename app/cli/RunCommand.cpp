@@ -15,8 +15,6 @@
 
 namespace scantag::cli {
 
-namespace {
-
 std::string relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir) {
     std::error_code ec;
     const auto absFile = std::filesystem::absolute(file, ec);
@@ -26,29 +24,15 @@ std::string relativeTo(const std::filesystem::path& file, const std::filesystem:
     return rel.generic_string();
 }
 
-} // namespace
-
-int runPipeline(const RunOptions& opt) {
+int runPipeline(const RunOptions& opt, const StageParams& params) {
     TaskContext ctx;
     ctx.log = [](LogLevel level, std::string_view msg) {
         if (level >= LogLevel::Warning) std::cerr << msg << '\n';
     };
 
-    // Import.
-    std::vector<Scan> scans;
-    std::set<std::string> names;
-    for (const auto& f : opt.scans) {
-        auto read = plugins::applicationImporters().readFile(f, ctx);
-        if (!read) { printError(read.error().describe()); return 1; }
-        for (auto& s : read->scans) {
-            if (!names.insert(s.name).second) {
-                printError("scantag-cli run: " + f + ": scan name '" + s.name + "' is already used by another input");
-                return 1;
-            }
-            scans.push_back(std::move(s));
-        }
-    }
-    if (scans.empty()) { printError("scantag-cli run: the inputs hold no scans"); return 1; }
+    auto imported = importScans(opt.scans, "run", ctx);
+    if (!imported) { printError(imported.error().describe()); return 1; }
+    std::vector<Scan> scans = std::move(*imported);
 
     model::Model model;
     for (const auto& s : scans)
@@ -61,9 +45,7 @@ int runPipeline(const RunOptions& opt) {
         auto picks = registration::readPicksCsv(*opt.picks);
         if (!picks) { printError(picks.error().describe()); return 1; }
         picksRead = std::move(*picks);
-        RegistrationFlags flags = opt.registration;
-        std::erase_if(flags.params, [](const std::string& a) { return a.rfind("structure.", 0) == 0; });
-        auto reg = runRegistration(scans, *opt.picks, flags, ctx);
+        auto reg = runRegistration(scans, *picksRead, opt.registration, params.without("structure"), ctx);
         if (!reg) { printError(reg.error().describe()); return 1; }
         for (std::size_t i = 0; i < scans.size(); ++i)
             if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
@@ -79,9 +61,7 @@ int runPipeline(const RunOptions& opt) {
         if (!opt.detect) std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no --detect)\n";
     }
     // One --param option for every stage: SET.NAME=VALUE; the "structure" set belongs to --detect.
-    std::vector<std::string> structureParams;
-    for (const auto& a : opt.registration.params)
-        if (a.rfind("structure.", 0) == 0) structureParams.push_back(a.substr(10));
+    const std::vector<std::string> structureParams = params.of("structure");
     if (!structureParams.empty() && !opt.detect) { printError("scantag-cli run: --param structure.*: needs --detect"); return 1; }
     if (opt.detect)
         if (int rc = runDetectStage(scans, tags ? *tags : std::vector<rfid::TagRecord>{}, structureParams, opt.outDir, model, ctx); rc != 0) return rc;

@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
     auto* info = app.add_subcommand("info", "Print a JSON summary of scan files, one object per line");
     info->add_option("files", infoFiles, "Scan files (PLY, PTX)")->required();
 
+    scantag::cli::StageParams params; // --param SET.NAME=VALUE of every subcommand that runs stages
+    const std::string registrationSets = "target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md)";
+    const std::string structureSet = "structure (docs/formats/model-json.md)";
+
     scantag::cli::RunOptions run;
     auto* runCmd = app.add_subcommand("run", "Run the pipeline (import, register, ...) and write DIR/model.json");
     runCmd->add_option("scans", run.scans, "Scan files; the first is the reference (UCS)")->required();
@@ -23,6 +27,7 @@ int main(int argc, char** argv) {
     runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
     scantag::cli::addRegistrationFlags(*runCmd, run.registration);
+    scantag::cli::addStageParams(*runCmd, params, registrationSets + " and, with --detect, " + structureSet);
     runCmd->add_flag("--detect", run.detect, "Detect floor, ceiling, walls, openings and columns (refined by --tags)");
 
     scantag::cli::RegisterOptions reg;
@@ -32,6 +37,15 @@ int main(int argc, char** argv) {
     regCmd->add_option("--out", reg.out, "poses.json to write (schema scantag.poses/1)");
     regCmd->add_flag("--propose", reg.propose, "Print RANSAC sphere candidates per scan (proposal,scan,x,y,z,score,support)");
     scantag::cli::addRegistrationFlags(*regCmd, reg.flags);
+    scantag::cli::addStageParams(*regCmd, params, registrationSets);
+
+    scantag::cli::DetectOptions det;
+    auto* detCmd = app.add_subcommand("detect", "Detect floor, ceiling, walls, openings and columns; write model.json");
+    detCmd->add_option("scans", det.scans, "Scan files")->required();
+    detCmd->add_option("--poses", det.poses, "poses.json from `register --out` (default: each file's own pose)");
+    detCmd->add_option("--tags", det.tags, "RFID tag table CSV (canonical header): refines the elements");
+    detCmd->add_option("--out", det.out, "model.json to write; wall label PNGs go to structure/ beside it")->required();
+    scantag::cli::addStageParams(*detCmd, params, structureSet);
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc|import
 
@@ -56,8 +70,9 @@ int main(int argc, char** argv) {
 
     try {
         if (*info) return scantag::cli::runInfo(infoFiles);
-        if (*runCmd) return scantag::cli::runPipeline(run);
-        if (*regCmd) return scantag::cli::runRegister(reg);
+        if (*runCmd) return scantag::cli::runPipeline(run, params);
+        if (*regCmd) return scantag::cli::runRegister(reg, params);
+        if (*detCmd) return scantag::cli::runDetect(det, params);
         if (*projectInfo) return scantag::cli::runProjectInfo(projectFile);
         if (scantag::cli::tagsChosen(*tagsCmd)) return scantag::cli::runTags(*tagsCmd);
     } catch (const std::bad_alloc&) {

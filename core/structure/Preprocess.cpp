@@ -1,8 +1,8 @@
-// Hashed voxel grid in three passes so both cores work and no global hash table is shared:
-// (1) each point gets a bucket from the hash of its voxel key, counted per thread; (2) indices are
-// scattered bucket by bucket; (3) buckets are reduced independently with a small open-addressing
-// table each. Memory is 5 bytes per input point plus the output, instead of PCL's sort of
-// (index, key) pairs.
+// Voxel grid in one pass over the input: each thread transforms its contiguous share of the
+// points once, folds runs of consecutive points in the same voxel (scan order is spatially
+// coherent: at fine angular steps several returns in a row share a voxel) and adds each run to
+// its own flat open-addressing table; the per-thread tables are then merged. Every input point is
+// read once, in order; only the much shorter run sequence touches the tables at random.
 #include "core/structure/Preprocess.h"
 
 #include "core/structure/Parallel.h"
@@ -17,8 +17,6 @@ namespace scantag::structure {
 
 namespace {
 
-constexpr int kBucketBits = 10;
-constexpr std::size_t kBuckets = std::size_t(1) << kBucketBits;
 constexpr std::int64_t kKeyBias = std::int64_t(1) << 20; // 21 bits per axis
 
 struct ScanXf {
@@ -43,6 +41,54 @@ inline std::uint64_t voxelKey(const Eigen::Vector3f& p, float inv) {
     if (x < 0 || y < 0 || z < 0 || x >= lim || y >= lim || z >= lim) return ~std::uint64_t(0);
     return std::uint64_t(x) | (std::uint64_t(y) << 21) | (std::uint64_t(z) << 42);
 }
+
+struct VoxelAcc { double x, y, z; std::uint32_t n, mask; };
+
+// Open addressing on the voxel key (linear probing, load <= 1/2); accumulators in insertion
+// order so the merged cloud keeps the scans' spatial coherence.
+struct VoxelTable {
+    std::vector<std::uint64_t> keys; // ~0 = empty slot
+    std::vector<std::uint32_t> slot;
+    std::vector<VoxelAcc> acc;
+    std::vector<std::uint64_t> accKey;
+    std::size_t mask = 0;
+
+    void reserve(std::size_t n) {
+        std::size_t cap = 1024;
+        while (cap < 2 * n) cap <<= 1;
+        rehash(cap);
+        acc.reserve(n);
+        accKey.reserve(n);
+    }
+    void rehash(std::size_t cap) {
+        keys.assign(cap, ~std::uint64_t(0));
+        slot.assign(cap, 0);
+        mask = cap - 1;
+        for (std::size_t i = 0; i < accKey.size(); ++i) {
+            std::size_t h = mix(accKey[i]) & mask;
+            while (keys[h] != ~std::uint64_t(0)) h = (h + 1) & mask;
+            keys[h] = accKey[i];
+            slot[h] = std::uint32_t(i);
+        }
+    }
+    void add(std::uint64_t key, const VoxelAcc& a) {
+        std::size_t h = mix(key) & mask;
+        while (keys[h] != key && keys[h] != ~std::uint64_t(0)) h = (h + 1) & mask;
+        if (keys[h] == key) {
+            VoxelAcc& t = acc[slot[h]];
+            t.x += a.x; t.y += a.y; t.z += a.z; t.n += a.n; t.mask |= a.mask;
+            return;
+        }
+        keys[h] = key;
+        slot[h] = std::uint32_t(acc.size());
+        acc.push_back(a);
+        accKey.push_back(key);
+        if (2 * acc.size() > keys.size()) rehash(2 * keys.size());
+    }
+    void swap(VoxelTable& o) noexcept {
+        keys.swap(o.keys); slot.swap(o.slot); acc.swap(o.acc); accKey.swap(o.accKey); std::swap(mask, o.mask);
+    }
+};
 
 struct CloudAdaptor {
     const std::vector<Eigen::Vector3f>& pts;
@@ -82,101 +128,65 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
         return makeError(ErrorCode::InvalidArgument, "structure: more than 4e9 points");
     if (total == 0) return makeError(ErrorCode::Degenerate, "structure: the scans hold no points");
     const float inv = float(1.0 / voxelSizeM);
-    const int nt = std::max(1, threads);
+    const std::size_t nt = std::size_t(std::max(1, threads));
 
-    // Pass 1: bucket of each point (kBuckets = invalid marker needs 1 more value: use uint16).
-    std::vector<std::uint16_t> bucket(total);
-    std::vector<std::vector<std::uint32_t>> counts(std::size_t(nt), std::vector<std::uint32_t>(kBuckets + 1, 0));
+    std::vector<VoxelTable> tables(nt);
+    std::vector<std::size_t> invalid(nt, 0);
     std::atomic<bool> stop{false};
-    auto worldOf = [&](std::size_t s, std::size_t i) { return Eigen::Vector3f(xf[s].r * xf[s].cloud->positions[i] + xf[s].t); };
-    detail::parallelChunks(total, nt, [&](std::size_t b, std::size_t e, std::size_t k) {
+    detail::parallelChunks(total, int(nt), [&](std::size_t b, std::size_t e, std::size_t k) {
+        VoxelTable& table = tables[k];
+        table.reserve(std::max<std::size_t>(1024, (e - b) / 16));
         std::size_t s = 0;
         while (s + 1 < xf.size() && xf[s + 1].first <= b) ++s;
-        for (std::size_t g = b; g < e; ++g) {
+        std::uint64_t runKey = ~std::uint64_t(0);
+        VoxelAcc run{};
+        std::size_t bad = 0;
+        for (std::size_t g = b; g < e;) {
             while (g >= xf[s].first + xf[s].cloud->size()) ++s;
-            if (((g - b) & 0xfffff) == 0 && ctx.cancelled()) { stop = true; return; }
-            const std::uint64_t key = voxelKey(worldOf(s, g - xf[s].first), inv);
-            const std::uint16_t bk = key == ~std::uint64_t(0) ? std::uint16_t(kBuckets) : std::uint16_t(mix(key) >> (64 - kBucketBits));
-            bucket[g] = bk;
-            ++counts[k][bk];
-        }
-    });
-    if (stop) return cancelled();
-    ctx.report(0.3);
-
-    // Pass 2: scatter indices by bucket; thread k's share of bucket b follows thread k-1's.
-    std::vector<std::vector<std::uint32_t>> offsets(std::size_t(nt), std::vector<std::uint32_t>(kBuckets + 1, 0));
-    std::vector<std::uint32_t> bucketStart(kBuckets + 2, 0);
-    {
-        std::uint32_t run = 0;
-        for (std::size_t b = 0; b <= kBuckets; ++b) {
-            bucketStart[b] = run;
-            for (int k = 0; k < nt; ++k) { offsets[std::size_t(k)][b] = run; run += counts[std::size_t(k)][b]; }
-        }
-        bucketStart[kBuckets + 1] = run;
-    }
-    out.droppedNonFinite = bucketStart[kBuckets + 1] - bucketStart[kBuckets];
-    std::vector<std::uint32_t> order(total);
-    detail::parallelChunks(total, nt, [&](std::size_t b, std::size_t e, std::size_t k) {
-        auto& off = offsets[k];
-        for (std::size_t g = b; g < e; ++g) order[off[bucket[g]]++] = std::uint32_t(g);
-    });
-    std::vector<std::uint16_t>().swap(bucket);
-    ctx.report(0.5);
-
-    // Pass 3: reduce each bucket.
-    struct Acc { double x, y, z; std::uint32_t n, mask; };
-    std::vector<std::vector<Acc>> perBucket(kBuckets);
-    auto scanOf = [&](std::size_t g) {
-        std::size_t lo = 0, hi = xf.size();
-        while (hi - lo > 1) { const std::size_t mid = (lo + hi) / 2; if (xf[mid].first <= g) lo = mid; else hi = mid; }
-        return lo;
-    };
-    detail::parallelChunks(kBuckets, nt, [&](std::size_t b0, std::size_t b1, std::size_t) {
-        std::vector<std::uint64_t> keys;
-        std::vector<std::uint32_t> slot;
-        for (std::size_t b = b0; b < b1; ++b) {
-            if (ctx.cancelled()) { stop = true; return; }
-            const std::size_t n = bucketStart[b + 1] - bucketStart[b];
-            if (n == 0) continue;
-            std::size_t cap = 16;
-            while (cap < 2 * n) cap <<= 1;
-            keys.assign(cap, ~std::uint64_t(0));
-            slot.assign(cap, 0);
-            auto& acc = perBucket[b];
-            for (std::size_t j = bucketStart[b]; j < bucketStart[b + 1]; ++j) {
-                const std::size_t g = order[j];
-                const std::size_t s = scanOf(g);
-                const Eigen::Vector3f p = worldOf(s, g - xf[s].first);
-                const std::uint64_t key = voxelKey(p, inv);
-                std::size_t h = mix(key * 0x9e3779b97f4a7c15ULL) & (cap - 1);
-                while (keys[h] != key && keys[h] != ~std::uint64_t(0)) h = (h + 1) & (cap - 1);
-                if (keys[h] == ~std::uint64_t(0)) {
-                    keys[h] = key;
-                    slot[h] = std::uint32_t(acc.size());
-                    acc.push_back({0, 0, 0, 0, 0});
+            const ScanXf& x = xf[s];
+            const std::size_t stopAt = std::min(e, x.first + x.cloud->size());
+            const std::uint32_t bit = std::uint32_t(1) << s;
+            const Eigen::Vector3f* pos = x.cloud->positions.data() - x.first;
+            // Blocks of 64 Ki points between cancel checks and progress reports.
+            for (std::size_t blockEnd = std::min(stopAt, g + 65536); g < stopAt; blockEnd = std::min(stopAt, g + 65536)) {
+                if (ctx.cancelled()) { stop = true; return; }
+                for (; g < blockEnd; ++g) {
+                    const Eigen::Vector3f p = x.r * pos[g] + x.t;
+                    const std::uint64_t key = voxelKey(p, inv);
+                    if (key == ~std::uint64_t(0)) { ++bad; continue; }
+                    if (key != runKey) {
+                        if (run.n) table.add(runKey, run);
+                        runKey = key;
+                        run = {0, 0, 0, 0, 0};
+                    }
+                    run.x += p.x(); run.y += p.y(); run.z += p.z();
+                    ++run.n;
+                    run.mask |= bit;
                 }
-                Acc& a = acc[slot[h]];
-                a.x += p.x(); a.y += p.y(); a.z += p.z();
-                ++a.n;
-                a.mask |= std::uint32_t(1) << s;
+                if (k + 1 == nt) ctx.report(0.9 * double(g - b) / double(std::max<std::size_t>(1, e - b)));
             }
         }
+        if (run.n) table.add(runKey, run);
+        invalid[k] = bad;
     });
     if (stop) return cancelled();
-    std::vector<std::size_t> first(kBuckets + 1, 0);
-    for (std::size_t b = 0; b < kBuckets; ++b) first[b + 1] = first[b] + perBucket[b].size();
-    const std::size_t voxels = first[kBuckets];
+    for (std::size_t k = 0; k < nt; ++k) out.droppedNonFinite += invalid[k];
+    // Merge into the first table (a voxel straddling a chunk border appears in two).
+    VoxelTable& all = tables[0];
+    for (std::size_t k = 1; k < nt; ++k) {
+        for (std::size_t i = 0; i < tables[k].acc.size(); ++i) all.add(tables[k].accKey[i], tables[k].acc[i]);
+        VoxelTable().swap(tables[k]);
+    }
+    const std::size_t voxels = all.acc.size();
     if (voxels == 0) return makeError(ErrorCode::Degenerate, "structure: the scans hold no finite point in range");
     out.cloud.positions.resize(voxels);
     out.scanMask.resize(voxels);
-    detail::parallelChunks(kBuckets, nt, [&](std::size_t b0, std::size_t b1, std::size_t) {
-        for (std::size_t b = b0; b < b1; ++b)
-            for (std::size_t j = 0; j < perBucket[b].size(); ++j) {
-                const Acc& a = perBucket[b][j];
-                out.cloud.positions[first[b] + j] = Eigen::Vector3f(float(a.x / a.n), float(a.y / a.n), float(a.z / a.n));
-                out.scanMask[first[b] + j] = a.mask;
-            }
+    detail::parallelChunks(voxels, int(nt), [&](std::size_t b, std::size_t e, std::size_t) {
+        for (std::size_t j = b; j < e; ++j) {
+            const VoxelAcc& a = all.acc[j];
+            out.cloud.positions[j] = Eigen::Vector3f(float(a.x / a.n), float(a.y / a.n), float(a.z / a.n));
+            out.scanMask[j] = a.mask;
+        }
     });
     ctx.report(1.0);
     return out;

@@ -115,65 +115,90 @@ double signedDistanceInside(const std::vector<Eigen::Vector2d>& poly, const Eige
 
 Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
                    StructureResult& out, std::vector<TopViewIsland>& islands, const TaskContext& ctx) {
-    const double cell = p.topViewCellM;
-    const double zTop = out.ceiling.z - 0.04, zBand = out.ceiling.z - p.wallBandBelowCeilingM;
-    // Image bounds: the band points, but no further than 30 m from a scanner (stray far returns).
+    // The top view is tried at the configured cell first. A sparse or partial scan (few returns
+    // per wall pixel in the band, gaps where nothing was seen) leaves the region around the
+    // scanners open; then coarser cells, single returns and a wider closing bridge the gaps, and
+    // last a deeper band. The band stays above furniture: a deeper one would close the region on
+    // the clutter around the scanners instead of on the walls.
+    struct Attempt { double cell, bandM; int minCount, closePx; };
+    const double cell0 = p.topViewCellM, band0 = p.wallBandBelowCeilingM;
+    const Attempt attempts[] = {{cell0, band0, 3, 3},
+                                {2 * cell0, band0, 1, 5},
+                                {4 * cell0, band0, 1, 5},
+                                {4 * cell0, band0, 1, 9},
+                                {4 * cell0, std::max(band0, 0.4), 1, 9}};
+    // Image bounds: no further than 30 m from a scanner (stray far returns).
     Eigen::AlignedBox2d box;
     for (const auto& s : scanners) box.extend(s.head<2>());
     const Eigen::AlignedBox2d limit(box.min() - Eigen::Vector2d(30, 30), box.max() + Eigen::Vector2d(30, 30));
-    Eigen::AlignedBox2d bounds;
-    for (const auto& pf : c.positions) {
-        const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-        if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
-        bounds.extend(q.head<2>());
+    double cell = p.topViewCellM;
+    Eigen::Vector2d o;
+    int cols = 0, rows = 0;
+    cv::Mat interior;
+    std::string openReason;
+    for (std::size_t at = 0; at < std::size(attempts); ++at) {
+        const Attempt& a = attempts[at];
+        cell = a.cell;
+        const double zTop = out.ceiling.z - 0.04, zBand = out.ceiling.z - a.bandM;
+        Eigen::AlignedBox2d bounds;
+        for (const auto& pf : c.positions) {
+            const Eigen::Vector3d q = pf.cast<double>() + c.origin;
+            if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+            bounds.extend(q.head<2>());
+        }
+        if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
+        bounds.extend(box);
+        o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
+        cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
+        rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+        if (cols > kMaxImageSide || rows > kMaxImageSide) {
+            openReason = "the top view would be " + std::to_string(cols) + " x " + std::to_string(rows) + " pixels; raise top_view_cell_m";
+            continue;
+        }
+        cv::Mat count(rows, cols, CV_16U, cv::Scalar(0));
+        for (const auto& pf : c.positions) {
+            const Eigen::Vector3d q = pf.cast<double>() + c.origin;
+            if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+            auto& v = count.at<std::uint16_t>(int((q.y() - o.y()) / cell), int((q.x() - o.x()) / cell));
+            if (v < 65535) ++v;
+        }
+        // A wall column holds many voxels over the band; a stray return one or two.
+        cv::Mat occupied = count >= a.minCount;
+        cv::morphologyEx(occupied, occupied, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {a.closePx, a.closePx}));
+        if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: walls cancelled");
+
+        // The room: free pixels reachable from the scanners.
+        cv::Mat room(rows + 2, cols + 2, CV_8U, cv::Scalar(0));
+        cv::Mat freeMask;
+        cv::bitwise_not(occupied, freeMask);
+        bool seeded = false;
+        for (const auto& s : scanners) {
+            const cv::Point px(int((s.x() - o.x()) / cell), int((s.y() - o.y()) / cell));
+            if (px.x < 0 || px.y < 0 || px.x >= cols || px.y >= rows || !freeMask.at<std::uint8_t>(px.y, px.x)) continue;
+            if (room.at<std::uint8_t>(px.y + 1, px.x + 1)) continue;
+            cv::Mat fillMask;
+            cv::copyMakeBorder(occupied, fillMask, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+            cv::Mat scratch = freeMask.clone();
+            cv::floodFill(scratch, fillMask, px, cv::Scalar(128), nullptr, 0, 0, 4 | cv::FLOODFILL_MASK_ONLY | (1 << 8));
+            cv::Mat reached = fillMask == 1;
+            room |= reached;
+            seeded = true;
+        }
+        if (!seeded) { openReason = "every scanner stands on an occupied top-view pixel"; continue; }
+        interior = room(cv::Rect(1, 1, cols, rows)).clone();
+        if (cv::countNonZero(interior.row(0)) || cv::countNonZero(interior.row(rows - 1)) || cv::countNonZero(interior.col(0)) ||
+            cv::countNonZero(interior.col(cols - 1))) {
+            openReason = "the region around the scanners is not closed by walls near the ceiling";
+            interior.release();
+            continue;
+        }
+        if (at > 0)
+            ctx.info("structure: walls: top view closed at attempt " + std::to_string(at + 1) + " (cell " + std::to_string(cell) +
+                     " m, band " + std::to_string(a.bandM) + " m below the ceiling)");
+        break;
     }
-    if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
-    bounds.extend(box);
-    const Eigen::Vector2d o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
-    const int cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
-    const int rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
-    if (cols > kMaxImageSide || rows > kMaxImageSide)
-        return makeError(ErrorCode::Degenerate, "structure: walls: the top view would be " + std::to_string(cols) + " x " +
-                                                    std::to_string(rows) + " pixels; raise top_view_cell_m");
-    auto toPix = [&](const Eigen::Vector2d& xy) { return cv::Point(int((xy.x() - o.x()) / cell), int((xy.y() - o.y()) / cell)); };
+    if (interior.empty()) return makeError(ErrorCode::Degenerate, "structure: walls: " + openReason);
     auto toWorld = [&](double px, double py) { return Eigen::Vector2d(o.x() + (px + 0.5) * cell, o.y() + (py + 0.5) * cell); };
-
-    cv::Mat count(rows, cols, CV_16U, cv::Scalar(0));
-    for (const auto& pf : c.positions) {
-        const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-        if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
-        const cv::Point px = toPix(q.head<2>());
-        auto& v = count.at<std::uint16_t>(px.y, px.x);
-        if (v < 65535) ++v;
-    }
-    // A wall column holds many voxels over the band; a stray return one or two.
-    cv::Mat occupied = count >= 3;
-    cv::morphologyEx(occupied, occupied, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-    if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: walls cancelled");
-
-    // The room: free pixels reachable from the scanners.
-    cv::Mat room(rows + 2, cols + 2, CV_8U, cv::Scalar(0));
-    cv::Mat freeMask;
-    cv::bitwise_not(occupied, freeMask);
-    bool seeded = false;
-    for (const auto& s : scanners) {
-        const cv::Point px = toPix(s.head<2>());
-        if (px.x < 0 || px.y < 0 || px.x >= cols || px.y >= rows || !freeMask.at<std::uint8_t>(px.y, px.x)) continue;
-        if (room.at<std::uint8_t>(px.y + 1, px.x + 1)) continue;
-        cv::Mat fillMask;
-        cv::copyMakeBorder(occupied, fillMask, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
-        cv::Mat scratch = freeMask.clone();
-        cv::floodFill(scratch, fillMask, px, cv::Scalar(128), nullptr, 0, 0, 4 | cv::FLOODFILL_MASK_ONLY | (1 << 8));
-        cv::Mat reached = fillMask == 1;
-        room |= reached;
-        seeded = true;
-    }
-    if (!seeded) return makeError(ErrorCode::Degenerate, "structure: walls: every scanner stands on an occupied top-view pixel");
-    cv::Mat interior = room(cv::Rect(1, 1, cols, rows)).clone();
-    if (cv::countNonZero(interior.row(0)) || cv::countNonZero(interior.row(rows - 1)) || cv::countNonZero(interior.col(0)) ||
-        cv::countNonZero(interior.col(cols - 1)))
-        return makeError(ErrorCode::Degenerate,
-                         "structure: walls: the region around the scanners is not closed by walls near the ceiling");
 
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
@@ -284,8 +309,14 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
         const Eigen::Vector2d e = (b - a).normalized();
         l.n = Eigen::Vector2d(-e.y(), e.x());
         l.c = -l.n.dot(a);
-        if (!fitSide(c, a, b, zLo, zHi, p, l, rms[i], counts[i]))
-            return makeError(ErrorCode::Degenerate, "structure: walls: side " + std::to_string(i + 1) + " has too few points to fit");
+        // A side without enough points of its own (a gap of a partial scan bridged in the top
+        // view) keeps its top-view line and reports 0 points, so it reads as unsupported.
+        if (Line2 fitted = l; fitSide(c, a, b, zLo, zHi, p, fitted, rms[i], counts[i])) l = fitted;
+        else {
+            counts[i] = 0;
+            rms[i] = 0;
+            ctx.info("structure: walls: side " + std::to_string(i + 1) + " has too few points to fit; kept its top-view line");
+        }
         ctx.report(double(i + 1) / double(n));
     }
     auto fine = cornersOf(sideLines);

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 using scantag::testing::runProcess;
 namespace fs = std::filesystem;
@@ -67,4 +69,86 @@ TEST(CliDetect, BadParameterIsOneLineNamingIt) {
     auto n = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--param", "structure.voxel_size_m=0.03", "--out", (kTmp / "bad").string()});
     EXPECT_EQ(n.exitCode, 1);
     EXPECT_NE(n.err.find("--detect"), std::string::npos) << n.err;
+}
+
+// `detect` is the structure stage alone: scans placed by `register --out poses.json` must give the
+// same structure as `run --picks ... --detect` (same code, same poses).
+TEST(CliDetect, DetectWithPosesMatchesRunDetect) {
+    const fs::path& d = simulatedRoom();
+    const std::vector<std::string> scans{(d / "scan_00.ply").string(), (d / "scan_01.ply").string(), (d / "scan_02.ply").string()};
+    const fs::path dir = kTmp / "detect";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::vector<std::string> reg{"register"};
+    reg.insert(reg.end(), scans.begin(), scans.end());
+    for (const char* a : {"--picks", "", "--out", ""}) reg.emplace_back(a);
+    reg[reg.size() - 3] = (d / "picks.csv").string();
+    reg.back() = (dir / "poses.json").string();
+    auto r = runProcess(kCli, reg);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+
+    std::vector<std::string> det{"detect"};
+    det.insert(det.end(), scans.begin(), scans.end());
+    for (const auto& a : {std::string("--poses"), (dir / "poses.json").string(), std::string("--tags"), (d / "tags.csv").string(),
+                          std::string("--out"), (dir / "model.json").string()})
+        det.push_back(a);
+    auto x = runProcess(kCli, det);
+    ASSERT_EQ(x.exitCode, 0) << x.err;
+    EXPECT_NE(x.out.find("structure: floor"), std::string::npos) << x.out;
+    auto m = scantag::model::readModelFile(dir / "model.json");
+    ASSERT_TRUE(m) << m.error().describe();
+    ASSERT_TRUE(m->structure);
+    EXPECT_TRUE(m->problems.empty());
+    EXPECT_TRUE(fs::is_regular_file(dir / "structure" / "topview.png"));
+    ASSERT_EQ(m->scans.size(), 3u);
+    for (const auto& s : m->scans) EXPECT_TRUE(s.worldFromScan) << s.name;
+
+    const fs::path runOut = kTmp / "detect-run";
+    fs::remove_all(runOut);
+    std::vector<std::string> run{"run"};
+    run.insert(run.end(), scans.begin(), scans.end());
+    for (const auto& a : {std::string("--picks"), (d / "picks.csv").string(), std::string("--tags"), (d / "tags.csv").string(),
+                          std::string("--detect"), std::string("--out"), runOut.string()})
+        run.push_back(a);
+    auto y = runProcess(kCli, run);
+    ASSERT_EQ(y.exitCode, 0) << y.err;
+    auto n = scantag::model::readModelFile(runOut / "model.json");
+    ASSERT_TRUE(n && n->structure);
+    const auto& a = *m->structure;
+    const auto& b = *n->structure;
+    EXPECT_NEAR(a.floor.z, b.floor.z, 1e-6);
+    EXPECT_NEAR(a.ceiling.z, b.ceiling.z, 1e-6);
+    ASSERT_EQ(a.walls.size(), b.walls.size());
+    EXPECT_EQ(a.openings.size(), b.openings.size());
+    for (std::size_t i = 0; i < a.walls.size(); ++i) {
+        EXPECT_LT((a.walls[i].start - b.walls[i].start).norm(), 1e-4) << a.walls[i].id;
+        EXPECT_EQ(a.walls[i].tag, b.walls[i].tag) << a.walls[i].id;
+    }
+}
+
+TEST(CliDetect, PosesThatDoNotNameAScanAreOneLineErrors) {
+    const fs::path& d = simulatedRoom();
+    const fs::path dir = kTmp / "detect-bad";
+    fs::create_directories(dir);
+    {
+        std::ofstream f(dir / "poses.json");
+        f << R"({"schema":"scantag.poses/1","scans":[{"name":"scan_00","registered":true,"world_from_scan":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}]})";
+    }
+    auto r = runProcess(kCli, {"detect", (d / "scan_00.ply").string(), (d / "scan_01.ply").string(), "--poses",
+                               (dir / "poses.json").string(), "--out", (dir / "model.json").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("no pose for scan 'scan_01'"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    {
+        std::ofstream f(dir / "poses.json");
+        f << R"({"schema":"scantag.poses/1","scans":[{"name":"scan_00","registered":true,"world_from_scan":[2,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}]})";
+    }
+    auto s = runProcess(kCli, {"detect", (d / "scan_00.ply").string(), "--poses", (dir / "poses.json").string(), "--out",
+                               (dir / "model.json").string()});
+    EXPECT_EQ(s.exitCode, 1);
+    EXPECT_NE(s.err.find("poses.json"), std::string::npos) << s.err;
+    auto t = runProcess(kCli, {"detect", (d / "scan_00.ply").string(), "--param", "icp.max_iterations=3", "--out",
+                               (dir / "model.json").string()});
+    EXPECT_EQ(t.exitCode, 1);
+    EXPECT_NE(t.err.find("expected structure.NAME=VALUE"), std::string::npos) << t.err;
 }

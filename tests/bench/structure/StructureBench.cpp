@@ -10,6 +10,7 @@
 #include "core/structure/Preprocess.h"
 #include "core/structure/StructureDetector.h"
 
+#include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -157,13 +158,11 @@ int main(int argc, char** argv) {
         std::printf("columns       %6.3f\n", tm.columnsS);
         std::printf("total         %6.3f  (paper: 31.57 s for all walls of a 30-40 M point room)\n", total);
         std::printf("walls..openings after preprocessing: %.3f s\n", tm.floorCeilingS + tm.wallsS + tm.labellingS + tm.openingsS);
+        std::printf("TABLE points %zu voxels %zu | voxel %.3f outliers %.3f floor %.3f walls %.3f labels %.3f openings %.3f columns %.3f | "
+                    "total %.3f\n",
+                    res->inputPoints, res->cloud.size(), tm.voxelS, tm.outliersS, tm.floorCeilingS, tm.wallsS, tm.labellingS,
+                    tm.openingsS, tm.columnsS, total);
 
-        structure::StructureParams noSor = p;
-        noSor.outlierNeighbours = 0;
-        t0 = Clock::now();
-        auto fast = structure::detectStructure(*scans, noSor, {});
-        if (fast) std::printf("without the outlier filter: total %.3f s, %zu walls, %zu openings\n", since(t0), fast->walls.size(),
-                              fast->openings.size());
         auto tagged = structure::detectStructure(*scans, p, *tags);
         if (!tagged) { std::fprintf(stderr, "%s\n", tagged.error().describe().c_str()); return 1; }
         Accuracy a;
@@ -196,6 +195,31 @@ int main(int argc, char** argv) {
         const double pclS = since(t0);
         std::printf("voxel grid %.3f m: ours %.3f s -> %zu points; PCL VoxelGrid %.3f s -> %zu points; PCL/ours %.2f\n", peerVoxel,
                     oursS, ours->cloud.size(), pclS, filtered.size(), pclS / oursS);
+
+        // Outlier removal, side by side on our voxelised cloud (same k and sigma).
+        t0 = Clock::now();
+        auto keep = structure::statisticalInliers(ours->cloud, p.outlierNeighbours, p.outlierSigma, threads, {});
+        const double oursSor = since(t0);
+        if (!keep) { std::fprintf(stderr, "%s\n", keep.error().describe().c_str()); return 1; }
+        pcl::PointCloud<pcl::PointXYZ>::Ptr vox(new pcl::PointCloud<pcl::PointXYZ>);
+        vox->reserve(ours->cloud.size());
+        for (const auto& q : ours->cloud.positions) vox->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+        pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+        sor.setInputCloud(vox);
+        sor.setMeanK(p.outlierNeighbours); // PCL also searches k + 1 and skips the query point
+        sor.setStddevMulThresh(p.outlierSigma);
+        pcl::Indices kept;
+        t0 = Clock::now();
+        sor.filter(kept);
+        const double pclSor = since(t0);
+        std::vector<std::uint8_t> pclKeep(ours->cloud.size(), 0);
+        for (auto i : kept) pclKeep[std::size_t(i)] = 1;
+        std::size_t oursKept = 0, agree = 0;
+        for (std::size_t i = 0; i < pclKeep.size(); ++i) { oursKept += (*keep)[i]; agree += (*keep)[i] == pclKeep[i]; }
+        std::printf("outliers k=%d sigma %.1f on %zu voxels: ours %.3f s keeps %zu; PCL StatisticalOutlierRemoval %.3f s keeps %zu; "
+                    "same decision for %.4f%% of points; PCL/ours %.2f\n",
+                    p.outlierNeighbours, p.outlierSigma, ours->cloud.size(), oursSor, oursKept, pclSor, kept.size(),
+                    100.0 * double(agree) / double(std::max<std::size_t>(1, pclKeep.size())), pclSor / oursSor);
     }
     return 0;
 }
