@@ -27,7 +27,8 @@ scantag_add_test(NAME test_cli_project LABEL core SOURCES test_cli_project.cpp R
 add_dependencies(test_cli_project scantag-cli scantag-sim)
 
 # --- run --detect (h-struct) ---
-scantag_add_test(NAME test_cli_structure LABEL core SOURCES test_cli_structure.cpp RunProcess.cpp LIBS scantag::core)
+scantag_add_test(NAME test_cli_structure LABEL core SOURCES test_cli_structure.cpp RunProcess.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_structure scantag-cli scantag-sim)
 
 # --- Structure panel on the sample (s3-structgui); run under xvfb-run ---

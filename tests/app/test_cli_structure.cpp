@@ -4,9 +4,13 @@
 
 #include "core/model/Model.h"
 
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -151,4 +155,68 @@ TEST(CliDetect, PosesThatDoNotNameAScanAreOneLineErrors) {
                                (dir / "model.json").string()});
     EXPECT_EQ(t.exitCode, 1);
     EXPECT_NE(t.err.find("expected structure.NAME=VALUE"), std::string::npos) << t.err;
+}
+
+// The bundled sample (cmake/SampleProject.cmake: L room, seed 2012, 3 scans at 0.2 deg) through
+// `run --picks --detect`, against its ground truth. Registered from picks, the result is in scan 0's
+// frame, where the L stands rotated: at the 2 cm top-view cell its diagonal walls once left the
+// region around the scanners open and the run failed.
+TEST(CliDetect, SampleLRoomMatchesGroundTruth) {
+    const fs::path d = kTmp / "sample-L";
+    fs::remove_all(d);
+    auto s = runProcess(kSim, {"--out", d.string(), "--seed", "2012", "--layout", "L", "--scans", "3", "--step-deg", "0.2",
+                               "--formats", "ply", "--quiet"});
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    const fs::path out = kTmp / "sample-L-out";
+    fs::remove_all(out);
+    auto r = runProcess(kCli, {"run", (d / "scan_00.ply").string(), (d / "scan_01.ply").string(), (d / "scan_02.ply").string(),
+                               "--picks", (d / "picks.csv").string(), "--tags", (d / "tags.csv").string(), "--detect",
+                               "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto truth = nlohmann::json::parse(std::ifstream(d / "ground_truth.json"));
+    const auto model = nlohmann::json::parse(std::ifstream(out / "model.json"));
+    const auto& st = model.at("structure");
+    // Scan 0's true pose takes the result into the truth's frame (registration error is sub-mm).
+    const auto& m = truth.at("scans").at(0).at("world_from_scan");
+    auto world = [&](const nlohmann::json& p) {
+        const double x = p.at(0), y = p.at(1);
+        return Eigen::Vector2d(double(m[0]) * x + double(m[1]) * y + double(m[3]), double(m[4]) * x + double(m[5]) * y + double(m[7]));
+    };
+    const double z0 = m[11];
+    EXPECT_NEAR(double(st.at("floor").at("z")) + z0, double(truth.at("floor_z")), 0.01);
+    EXPECT_NEAR(double(st.at("ceiling").at("z")) + z0, double(truth.at("ceiling_z")), 0.01);
+    ASSERT_EQ(st.at("walls").size(), truth.at("walls").size());
+    for (const auto& tw : truth.at("walls")) {
+        const Eigen::Vector2d a(tw.at("start").at(0), tw.at("start").at(1)), b(tw.at("end").at(0), tw.at("end").at(1));
+        const Eigen::Vector2d n(tw.at("plane").at(0), tw.at("plane").at(1));
+        const double c = tw.at("plane").at(3);
+        const nlohmann::json* best = nullptr;
+        double bestD = 1e9;
+        for (const auto& w : st.at("walls"))
+            if (double dd = (world(w.at("start")) - a).norm() + (world(w.at("end")) - b).norm(); dd < bestD) { bestD = dd; best = &w; }
+        ASSERT_NE(best, nullptr);
+        const std::string id = tw.at("id");
+        const Eigen::Vector2d s0 = world(best->at("start")), s1 = world(best->at("end"));
+        EXPECT_LT((s0 - a).norm(), 0.03) << id; // endpoints, including the L's reflex corner
+        EXPECT_LT((s1 - b).norm(), 0.03) << id;
+        for (const Eigen::Vector2d& e : {s0, s1}) EXPECT_LT(std::abs(n.dot(e) + c), 0.01) << id; // plane offset
+        EXPECT_LT(std::acos(std::min(1.0, std::abs(n.dot(Eigen::Vector2d(-(s1 - s0).y(), (s1 - s0).x()).normalized())))) * 180 / M_PI, 0.5)
+            << id;
+        EXPECT_EQ(best->value("tag", ""), tw.at("tag")) << id;
+    }
+    ASSERT_EQ(st.at("openings").size(), truth.at("openings").size());
+    for (const auto& to : truth.at("openings")) {
+        const Eigen::Vector2d c(to.at("centre").at(0), to.at("centre").at(1));
+        const nlohmann::json* best = nullptr;
+        double bestD = 0.6;
+        for (const auto& o : st.at("openings"))
+            if (double dd = (world(o.at("center")) - c).norm(); dd < bestD) { bestD = dd; best = &o; }
+        const std::string id = to.at("id");
+        ASSERT_NE(best, nullptr) << id;
+        EXPECT_EQ(best->at("type"), to.at("type")) << id;
+        EXPECT_EQ(best->value("tag", ""), to.at("tag")) << id;
+        EXPECT_NEAR(double(best->at("width_m")), double(to.at("width")), 0.01) << id;
+        EXPECT_NEAR(double(best->at("height_m")), double(to.at("height")), 0.01) << id;
+        EXPECT_NEAR(double(best->at("sill_m")), double(to.at("sill_height")), 0.01) << id;
+    }
 }
