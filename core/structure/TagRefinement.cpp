@@ -1,5 +1,5 @@
 // RFID refinement (Valero et al. §4, Table 1). A tag is matched to at most one element and an
-// element takes at most one tag, cheapest pairs first. A pair qualifies only when every
+// element takes at most one tag: the most pairs, then the least total cost. A pair qualifies only when every
 // dimension the tag states is within tag_tolerance_m of what was measured; for an opening edge
 // that is soft (bounded by occlusion) the measured size is only a lower bound. A tag's position,
 // when the table has one, breaks ties between equally sized elements. Nothing is forced: a tag
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 namespace scantag::structure::detail {
@@ -50,17 +51,59 @@ std::optional<OpeningKind> kindOf(rfid::Kind k) {
 
 struct Pair { double cost; std::size_t tag, elem; };
 
+// The assignment with the most qualifying pairs and, among those, the least total cost
+// (Hungarian method on a square matrix where a non-qualifying pair costs more than any set of
+// qualifying ones). Cheapest-pair-first is not enough: a soft-edged opening fits a neighbour's
+// tag cheaply and leaves that neighbour, which fits only its own tag, with nothing.
 template <typename CostFn>
-std::vector<Pair> greedy(std::size_t tags, std::size_t elems, CostFn cost) {
-    std::vector<Pair> all;
+std::vector<Pair> assign(std::size_t tags, std::size_t elems, CostFn cost) {
+    const std::size_t n = std::max(tags, elems);
+    if (tags == 0 || elems == 0) return {};
+    std::vector<std::vector<double>> c(n, std::vector<double>(n, 0.0));
+    double big = 1.0;
     for (std::size_t t = 0; t < tags; ++t)
-        for (std::size_t e = 0; e < elems; ++e)
-            if (auto c = cost(t, e); c >= 0) all.push_back({c, t, e});
-    std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
-    std::vector<bool> tagUsed(tags, false), elemUsed(elems, false);
+        for (std::size_t e = 0; e < elems; ++e) {
+            c[t][e] = cost(t, e);
+            if (c[t][e] >= 0) big += c[t][e];
+        }
+    big *= 2 * double(n);
+    for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t e = 0; e < n; ++e)
+            if (t < tags && e < elems && c[t][e] < 0) c[t][e] = big;
+            else if (t >= tags || e >= elems) c[t][e] = big; // padding: as bad as no pair
+    // e-maxx formulation, 1-based potentials.
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> u(n + 1, 0), v(n + 1, 0);
+    std::vector<std::size_t> match(n + 1, 0), way(n + 1, 0);
+    for (std::size_t i = 1; i <= n; ++i) {
+        match[0] = i;
+        std::size_t j0 = 0;
+        std::vector<double> minv(n + 1, inf);
+        std::vector<bool> used(n + 1, false);
+        do {
+            used[j0] = true;
+            const std::size_t i0 = match[j0];
+            double delta = inf;
+            std::size_t j1 = 0;
+            for (std::size_t j = 1; j <= n; ++j)
+                if (!used[j]) {
+                    const double cur = c[i0 - 1][j - 1] - u[i0] - v[j];
+                    if (cur < minv[j]) { minv[j] = cur; way[j] = j0; }
+                    if (minv[j] < delta) { delta = minv[j]; j1 = j; }
+                }
+            for (std::size_t j = 0; j <= n; ++j)
+                if (used[j]) { u[match[j]] += delta; v[j] -= delta; }
+                else minv[j] -= delta;
+            j0 = j1;
+        } while (match[j0] != 0);
+        do { const std::size_t j1 = way[j0]; match[j0] = match[j1]; j0 = j1; } while (j0);
+    }
     std::vector<Pair> chosen;
-    for (const Pair& p : all)
-        if (!tagUsed[p.tag] && !elemUsed[p.elem]) { tagUsed[p.tag] = elemUsed[p.elem] = true; chosen.push_back(p); }
+    for (std::size_t j = 1; j <= n; ++j) {
+        const std::size_t t = match[j] - 1, e = j - 1;
+        if (t < tags && e < elems && c[t][e] < big) chosen.push_back({c[t][e], t, e});
+    }
+    std::sort(chosen.begin(), chosen.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
     return chosen;
 }
 
@@ -83,12 +126,17 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
         }
     }
     // Walls: length and height.
-    auto wallPairs = greedy(wallTags.size(), out.walls.size(), [&](std::size_t ti, std::size_t wi) {
+    auto wallPairs = assign(wallTags.size(), out.walls.size(), [&](std::size_t ti, std::size_t wi) {
         const TagRecord& t = *wallTags[ti];
         const Wall& w = out.walls[wi];
         double c = 0;
         if (t.lengthM) { const double d = std::abs(*t.lengthM - (w.end - w.start).norm()); if (d > tol) return -1.0; c += d; }
         if (t.heightM) { const double d = std::abs(*t.heightM - w.heightM); if (d > tol) return -1.0; c += d; }
+        // The opening count breaks the tie between walls of equal length (opposite sides of a
+        // rectangle); a miscount costs but does not disqualify, as an opening may have been missed.
+        if (t.openings)
+            c += 0.5 * std::abs(*t.openings - int(std::count_if(out.openings.begin(), out.openings.end(),
+                                                                 [&](const Opening& o) { return o.wall == w.id; })));
         const Eigen::Vector2d mid = 0.5 * (w.start + w.end);
         return c + positionCost(t, Eigen::Vector3d(mid.x(), mid.y(), t.position ? t.position->z() : 0));
     });
@@ -107,7 +155,7 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
         tagOfWall[w.id] = &t;
     }
     // Openings: kind (a mismatch costs, but the tag wins), width and height.
-    auto openingPairs = greedy(openingTags.size(), out.openings.size(), [&](std::size_t ti, std::size_t oi) {
+    auto openingPairs = assign(openingTags.size(), out.openings.size(), [&](std::size_t ti, std::size_t oi) {
         const TagRecord& t = *openingTags[ti];
         const Opening& o = out.openings[oi];
         double c = 0;
@@ -160,7 +208,7 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
         openingTagDone[pr.tag] = true;
     }
     // Columns: kind and width.
-    auto columnPairs = greedy(columnTags.size(), out.columns.size(), [&](std::size_t ti, std::size_t ci) {
+    auto columnPairs = assign(columnTags.size(), out.columns.size(), [&](std::size_t ti, std::size_t ci) {
         const TagRecord& t = *columnTags[ti];
         const Column& c = out.columns[ci];
         double cost = 0;

@@ -130,10 +130,13 @@ TEST_P(StructureOnRoom, PointUseMarksStructureAndOutside) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
+                         // L seed 2012 is the bundled sample room (cmake/SampleProject.cmake): its walls once
+                         // failed to close in the top view.
                          ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
-                                           Case{RoomLayout::Skewed, 3}),
-                         [](const auto& info) { return std::string(sim::toString(info.param.layout)) == "L" ? std::string("L")
-                                                    : std::string(sim::toString(info.param.layout)); });
+                                           Case{RoomLayout::LShaped, 2012}, Case{RoomLayout::Skewed, 3}),
+                         [](const auto& info) {
+                             return std::string(sim::toString(info.param.layout)) + "_seed" + std::to_string(info.param.seed);
+                         });
 
 TEST(Structure, CancelBeforeStartAndMidway) {
     const auto& r = room(RoomLayout::Rectangular, 1);

@@ -43,6 +43,10 @@ inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepD
     auto tags = rfid::parseTagTable(sim::tagsCsv(r.scene), "tags.csv");
     if (!tags) throw std::runtime_error(tags.error().describe());
     r.tags = std::move(tags).value();
+    // tags.csv holds positions in scan 0's frame (a real run's world); these scans sit at their
+    // true poses in the room frame, so the tags go there too, or their positions mislead.
+    for (auto& t : r.tags)
+        if (t.position) t.position = r.scene.scanners.front().worldFromScan * *t.position;
     return cache.emplace(key, std::move(r)).first->second;
 }
 
