@@ -2,13 +2,15 @@
 // points once, folds runs of consecutive points in the same voxel (scan order is spatially
 // coherent: at fine angular steps several returns in a row share a voxel) and adds each run to
 // its own flat open-addressing table; the per-thread tables are then merged. Every input point is
-// read once, in order; only the much shorter run sequence touches the tables at random.
+// read once, in order; only the shorter run sequence touches the tables at random, one cache line
+// per run.
 #include "core/structure/Preprocess.h"
 
 #include "core/structure/Parallel.h"
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -42,51 +44,45 @@ inline std::uint64_t voxelKey(const Eigen::Vector3f& p, float inv) {
     return std::uint64_t(x) | (std::uint64_t(y) << 21) | (std::uint64_t(z) << 42);
 }
 
-struct VoxelAcc { double x, y, z; std::uint32_t n, mask; };
+// Sums are offsets from the voxel's corner in float: exact enough (a voxel holds at most a few
+// thousand returns, each under one voxel from the corner) and a whole entry fits 32 bytes.
+struct VoxelAcc { float x, y, z; std::uint32_t n, mask; };
 
-// Open addressing on the voxel key (linear probing, load <= 1/2); accumulators in insertion
-// order so the merged cloud keeps the scans' spatial coherence.
+// Open addressing on the voxel key (linear probing, load <= 1/2) with the accumulator in the
+// slot, so adding a run touches one cache line.
 struct VoxelTable {
-    std::vector<std::uint64_t> keys; // ~0 = empty slot
-    std::vector<std::uint32_t> slot;
-    std::vector<VoxelAcc> acc;
-    std::vector<std::uint64_t> accKey;
-    std::size_t mask = 0;
+    struct Entry { std::uint64_t key; VoxelAcc acc; };
+    static_assert(sizeof(Entry) == 32);
+    std::vector<Entry> slots; // key ~0 = empty
+    std::size_t used = 0, mask = 0;
 
     void reserve(std::size_t n) {
         std::size_t cap = 1024;
         while (cap < 2 * n) cap <<= 1;
         rehash(cap);
-        acc.reserve(n);
-        accKey.reserve(n);
     }
     void rehash(std::size_t cap) {
-        keys.assign(cap, ~std::uint64_t(0));
-        slot.assign(cap, 0);
+        std::vector<Entry> old(cap, Entry{~std::uint64_t(0), {}});
+        old.swap(slots);
         mask = cap - 1;
-        for (std::size_t i = 0; i < accKey.size(); ++i) {
-            std::size_t h = mix(accKey[i]) & mask;
-            while (keys[h] != ~std::uint64_t(0)) h = (h + 1) & mask;
-            keys[h] = accKey[i];
-            slot[h] = std::uint32_t(i);
-        }
+        for (const Entry& e : old)
+            if (e.key != ~std::uint64_t(0)) {
+                std::size_t h = mix(e.key) & mask;
+                while (slots[h].key != ~std::uint64_t(0)) h = (h + 1) & mask;
+                slots[h] = e;
+            }
     }
     void add(std::uint64_t key, const VoxelAcc& a) {
         std::size_t h = mix(key) & mask;
-        while (keys[h] != key && keys[h] != ~std::uint64_t(0)) h = (h + 1) & mask;
-        if (keys[h] == key) {
-            VoxelAcc& t = acc[slot[h]];
-            t.x += a.x; t.y += a.y; t.z += a.z; t.n += a.n; t.mask |= a.mask;
+        while (slots[h].key != key && slots[h].key != ~std::uint64_t(0)) h = (h + 1) & mask;
+        Entry& e = slots[h];
+        if (e.key == key) {
+            e.acc.x += a.x; e.acc.y += a.y; e.acc.z += a.z; e.acc.n += a.n; e.acc.mask |= a.mask;
             return;
         }
-        keys[h] = key;
-        slot[h] = std::uint32_t(acc.size());
-        acc.push_back(a);
-        accKey.push_back(key);
-        if (2 * acc.size() > keys.size()) rehash(2 * keys.size());
-    }
-    void swap(VoxelTable& o) noexcept {
-        keys.swap(o.keys); slot.swap(o.slot); acc.swap(o.acc); accKey.swap(o.accKey); std::swap(mask, o.mask);
+        e.key = key;
+        e.acc = a;
+        if (2 * ++used > slots.size()) rehash(2 * slots.size());
     }
 };
 
@@ -128,6 +124,12 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
         return makeError(ErrorCode::InvalidArgument, "structure: more than 4e9 points");
     if (total == 0) return makeError(ErrorCode::Degenerate, "structure: the scans hold no points");
     const float inv = float(1.0 / voxelSizeM);
+    const float size = float(voxelSizeM);
+    auto cornerOf = [size](std::uint64_t key) {
+        constexpr std::uint64_t m21 = (std::uint64_t(1) << 21) - 1;
+        return Eigen::Vector3f(float(std::int64_t(key & m21) - kKeyBias) * size, float(std::int64_t((key >> 21) & m21) - kKeyBias) * size,
+                               float(std::int64_t(key >> 42) - kKeyBias) * size);
+    };
     const std::size_t nt = std::size_t(std::max(1, threads));
 
     std::vector<VoxelTable> tables(nt);
@@ -135,11 +137,12 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
     std::atomic<bool> stop{false};
     detail::parallelChunks(total, int(nt), [&](std::size_t b, std::size_t e, std::size_t k) {
         VoxelTable& table = tables[k];
-        table.reserve(std::max<std::size_t>(1024, (e - b) / 16));
+        table.reserve(std::clamp<std::size_t>((e - b) / 16, 1024, std::size_t(1) << 19));
         std::size_t s = 0;
         while (s + 1 < xf.size() && xf[s + 1].first <= b) ++s;
         std::uint64_t runKey = ~std::uint64_t(0);
         VoxelAcc run{};
+        Eigen::Vector3f corner = Eigen::Vector3f::Zero();
         std::size_t bad = 0;
         for (std::size_t g = b; g < e;) {
             while (g >= xf[s].first + xf[s].cloud->size()) ++s;
@@ -158,8 +161,9 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
                         if (run.n) table.add(runKey, run);
                         runKey = key;
                         run = {0, 0, 0, 0, 0};
+                        corner = cornerOf(key);
                     }
-                    run.x += p.x(); run.y += p.y(); run.z += p.z();
+                    run.x += p.x() - corner.x(); run.y += p.y() - corner.y(); run.z += p.z() - corner.z();
                     ++run.n;
                     run.mask |= bit;
                 }
@@ -174,20 +178,27 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
     // Merge into the first table (a voxel straddling a chunk border appears in two).
     VoxelTable& all = tables[0];
     for (std::size_t k = 1; k < nt; ++k) {
-        for (std::size_t i = 0; i < tables[k].acc.size(); ++i) all.add(tables[k].accKey[i], tables[k].acc[i]);
-        VoxelTable().swap(tables[k]);
+        for (const auto& e : tables[k].slots)
+            if (e.key != ~std::uint64_t(0)) all.add(e.key, e.acc);
+        std::vector<VoxelTable::Entry>().swap(tables[k].slots);
     }
-    const std::size_t voxels = all.acc.size();
+    const std::size_t voxels = all.used;
     if (voxels == 0) return makeError(ErrorCode::Degenerate, "structure: the scans hold no finite point in range");
     out.cloud.positions.resize(voxels);
     out.scanMask.resize(voxels);
-    detail::parallelChunks(voxels, int(nt), [&](std::size_t b, std::size_t e, std::size_t) {
-        for (std::size_t j = b; j < e; ++j) {
-            const VoxelAcc& a = all.acc[j];
-            out.cloud.positions[j] = Eigen::Vector3f(float(a.x / a.n), float(a.y / a.n), float(a.z / a.n));
-            out.scanMask[j] = a.mask;
-        }
-    });
+    // Key order (z, then y, then x): the same cloud for any thread count, and neighbours close in
+    // memory for the k-NN queries that follow.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+    order.reserve(voxels);
+    for (std::size_t i = 0; i < all.slots.size(); ++i)
+        if (all.slots[i].key != ~std::uint64_t(0)) order.emplace_back(all.slots[i].key, std::uint32_t(i));
+    std::sort(order.begin(), order.end());
+    for (std::size_t w = 0; w < voxels; ++w) {
+        const VoxelAcc& a = all.slots[order[w].second].acc;
+        const float n = float(a.n);
+        out.cloud.positions[w] = cornerOf(order[w].first) + Eigen::Vector3f(a.x / n, a.y / n, a.z / n);
+        out.scanMask[w] = a.mask;
+    }
     ctx.report(1.0);
     return out;
 }
