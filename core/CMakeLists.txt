@@ -5,6 +5,7 @@ set(core_base_sources
   base/Error.cpp
   geometry/Cloud.cpp
   geometry/Scan.cpp
+  geometry/Pose2DTrack.cpp
   params/ParameterSet.cpp
 )
 
@@ -60,7 +61,6 @@ set(core_pipeline_sources
 # --- io: 2D-LiDAR rigs (h-rig) ---
 list(APPEND core_io_sources
   io/rig/Kalman1D.cpp
-  io/rig/PoseTrack.cpp
   io/rig/RigLogText.cpp
   io/rig/RigLogIO.cpp
   io/rig/RotatingPlatformReader.cpp

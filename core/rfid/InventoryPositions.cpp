@@ -93,38 +93,32 @@ Status requireColumns(const Table& t, std::initializer_list<std::string_view> na
     return {};
 }
 
-double wrapPi(double a) {
-    a = std::fmod(a + std::numbers::pi, 2 * std::numbers::pi);
-    if (a < 0) a += 2 * std::numbers::pi;
-    return a - std::numbers::pi;
-}
-
 } // namespace
 
-Result<std::vector<PoseSample>> parsePoseLog(std::string_view text, std::string_view source) {
+Result<std::vector<Pose2D>> parsePoseLog(std::string_view text, std::string_view source) {
     const std::string where = "pose log: " + std::string(source) + ": ";
     auto t = readTable(text, where);
     if (!t) return t.error();
     if (auto st = requireColumns(*t, {"time_s", "x_m", "y_m", "heading_deg"}, where); !st) return st.error();
-    std::vector<PoseSample> out;
+    std::vector<Pose2D> out;
     out.reserve(t->rows.size());
     for (const auto& [line, row] : t->rows) {
-        PoseSample p;
+        Pose2D p;
         double headingDeg = 0;
-        for (auto [name, slot] : {std::pair<std::string_view, double*>{"time_s", &p.timeS}, {"x_m", &p.xM}, {"y_m", &p.yM},
+        for (auto [name, slot] : {std::pair<std::string_view, double*>{"time_s", &p.tS}, {"x_m", &p.xM}, {"y_m", &p.yM},
                                   {"heading_deg", &headingDeg}})
             if (auto st = number(*t, row, line, name, where, true, *slot); !st) return st.error();
-        p.headingRad = headingDeg * std::numbers::pi / 180.0;
-        if (!out.empty() && !(p.timeS > out.back().timeS))
+        p.thetaRad = headingDeg * std::numbers::pi / 180.0;
+        if (!out.empty() && !(p.tS > out.back().tS))
             return cellError(where, line, *column(*t, "time_s"), "time_s", "times must increase (previous row: " +
-                                                                              detail::shortestDouble(out.back().timeS) + ")");
+                                                                              detail::shortestDouble(out.back().tS) + ")");
         out.push_back(p);
     }
     if (out.size() < 2) return makeError(ErrorCode::MalformedFile, where + "needs at least 2 poses, found " + std::to_string(out.size()));
     return out;
 }
 
-Result<std::vector<PoseSample>> readPoseLog(const std::filesystem::path& file) {
+Result<std::vector<Pose2D>> readPoseLog(const std::filesystem::path& file) {
     auto text = readText(file, "pose log");
     if (!text) return text.error();
     return parsePoseLog(*text, file.string());
@@ -166,27 +160,11 @@ Result<std::vector<AntennaMount>> readAntennaConfig(const std::filesystem::path&
     return parseAntennaConfig(*text, file.string());
 }
 
-std::optional<PoseSample> poseAt(const std::vector<PoseSample>& poses, double timeS) {
-    if (poses.empty() || !(timeS >= poses.front().timeS) || !(timeS <= poses.back().timeS)) return std::nullopt;
-    auto hi = std::lower_bound(poses.begin(), poses.end(), timeS,
-                               [](const PoseSample& p, double t) { return p.timeS < t; });
-    if (hi == poses.begin()) return *hi;
-    const PoseSample& b = *hi;
-    const PoseSample& a = *(hi - 1);
-    const double f = (timeS - a.timeS) / (b.timeS - a.timeS);
-    PoseSample p;
-    p.timeS = timeS;
-    p.xM = a.xM + f * (b.xM - a.xM);
-    p.yM = a.yM + f * (b.yM - a.yM);
-    p.headingRad = wrapPi(a.headingRad + f * wrapPi(b.headingRad - a.headingRad));
-    return p;
-}
-
 Result<PositionResult> estimatePositions(const std::vector<TagRead>& reads, const RobotTrack& track) {
     if (track.poses.size() < 2)
         return makeError(ErrorCode::InvalidArgument, "inventory positions: the pose log needs at least 2 poses");
     for (std::size_t i = 1; i < track.poses.size(); ++i)
-        if (!(track.poses[i].timeS > track.poses[i - 1].timeS))
+        if (!(track.poses[i].tS > track.poses[i - 1].tS))
             return makeError(ErrorCode::InvalidArgument, "inventory positions: pose times must increase");
     std::map<int, const AntennaMount*> mounts;
     for (const auto& a : track.antennas)
@@ -208,14 +186,14 @@ Result<PositionResult> estimatePositions(const std::vector<TagRead>& reads, cons
         if (fresh) order.push_back(r.epc);
         Acc& a = it->second;
         const auto mount = r.antenna ? mounts.find(*r.antenna) : mounts.end();
-        const auto pose = r.firstUs ? poseAt(track.poses, double(*r.firstUs) * 1e-6 + track.timeOffsetS) : std::nullopt;
+        const auto pose = r.firstUs ? interpolatePose(track.poses, double(*r.firstUs) * 1e-6 + track.timeOffsetS) : std::nullopt;
         if (mount == mounts.end() || !pose) {
             ++a.unused;
             continue;
         }
         const AntennaMount& m = *mount->second;
         const double sign = m.side == AntennaSide::Left ? 1.0 : -1.0;
-        const double c = std::cos(pose->headingRad), s = std::sin(pose->headingRad);
+        const double c = std::cos(pose->thetaRad), s = std::sin(pose->thetaRad);
         // Robot frame: x forward, y to the left. The antenna faces straight out of its side.
         const double lateral = sign * (m.offsetM + m.rangeM);
         const Eigen::Vector3d candidate(pose->xM + c * m.forwardM - s * lateral, pose->yM + s * m.forwardM + c * lateral,

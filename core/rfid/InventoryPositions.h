@@ -13,6 +13,7 @@
 // alone when any of its reads lacks RSSI: the strongest reads, taken closest to the tag, dominate.
 // Pure and reentrant.
 #include "core/base/Result.h"
+#include "core/geometry/Pose2DTrack.h"
 #include "core/rfid/TagReads.h"
 
 #include <Eigen/Core>
@@ -25,11 +26,6 @@
 
 namespace scantag::rfid {
 
-struct PoseSample {
-    double timeS = 0;
-    double xM = 0, yM = 0;
-    double headingRad = 0;
-};
 
 enum class AntennaSide { Left, Right };
 
@@ -43,21 +39,17 @@ struct AntennaMount {
 };
 
 struct RobotTrack {
-    std::vector<PoseSample> poses;     // strictly increasing timeS, at least 2
+    std::vector<Pose2D> poses;     // strictly increasing tS, at least 2
     std::vector<AntennaMount> antennas; // unique antenna ids
     double timeOffsetS = 0;
 };
 
 // Readers of the two CSV formats. Errors (MalformedFile) name the file, line and column and stop at
 // the first bad row: these are inputs the operator prepares, not reader output to salvage.
-Result<std::vector<PoseSample>> parsePoseLog(std::string_view text, std::string_view source);
-Result<std::vector<PoseSample>> readPoseLog(const std::filesystem::path& file);
+Result<std::vector<Pose2D>> parsePoseLog(std::string_view text, std::string_view source);
+Result<std::vector<Pose2D>> readPoseLog(const std::filesystem::path& file);
 Result<std::vector<AntennaMount>> parseAntennaConfig(std::string_view text, std::string_view source);
 Result<std::vector<AntennaMount>> readAntennaConfig(const std::filesystem::path& file);
-
-// The pose at a time by linear interpolation (heading along the shorter arc); nullopt outside
-// [first, last] pose time.
-std::optional<PoseSample> poseAt(const std::vector<PoseSample>& poses, double timeS);
 
 struct PositionEstimate {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();

@@ -1,6 +1,6 @@
 #include "core/sim/RigSimulator.h"
 
-#include "core/io/rig/PoseTrack.h"
+#include "core/geometry/Pose2DTrack.h"
 #include "core/sim/RayCaster.h"
 #include "core/sim/SimRandom.h"
 #include "core/sim/TextFormat.h"
@@ -13,9 +13,6 @@ namespace scantag::sim {
 
 namespace {
 
-using io::rig::Pose2D;
-using io::rig::interpolatePose;
-using io::rig::wrapAngle;
 
 constexpr double kPi = std::numbers::pi;
 

@@ -27,7 +27,7 @@ struct SimTag {
 };
 
 struct SimRun {
-    std::vector<rfid::PoseSample> poses;
+    std::vector<Pose2D> poses;
     std::vector<rfid::AntennaMount> antennas;
     std::vector<SimTag> tags;
     std::vector<rfid::TagRead> reads;
@@ -45,11 +45,11 @@ inline SimRun simulateRobotRun(unsigned seed) {
     // Path: 30 s along +x at 0.4 m/s, a 4 s turn in place, 10 s along +y; poses at 10 Hz.
     for (int i = 0; i <= 440; ++i) {
         const double t = i * 0.1;
-        rfid::PoseSample p;
-        p.timeS = kPoseClockStartS + t;
-        if (t <= 30) { p.xM = 0.4 * t; p.yM = 0; p.headingRad = 0; }
-        else if (t <= 34) { p.xM = 12; p.yM = 0; p.headingRad = (t - 30) / 4 * pi / 2; }
-        else { p.xM = 12; p.yM = 0.4 * (t - 34); p.headingRad = pi / 2; }
+        Pose2D p;
+        p.tS = kPoseClockStartS + t;
+        if (t <= 30) { p.xM = 0.4 * t; p.yM = 0; p.thetaRad = 0; }
+        else if (t <= 34) { p.xM = 12; p.yM = 0; p.thetaRad = (t - 30) / 4 * pi / 2; }
+        else { p.xM = 12; p.yM = 0.4 * (t - 34); p.thetaRad = pi / 2; }
         run.poses.push_back(p);
     }
     const double heights[3] = {0.4, 1.0, 1.6};
@@ -75,9 +75,9 @@ inline SimRun simulateRobotRun(unsigned seed) {
     for (int j = 0; j < 440; ++j) {
         for (const auto& a : run.antennas) {
             const double t = kPoseClockStartS + j * 0.1 + (a.antenna - 1) / 60.0;
-            const auto pose = rfid::poseAt(run.poses, t);
+            const auto pose = interpolatePose(run.poses, t);
             if (!pose) continue;
-            const double c = std::cos(pose->headingRad), s = std::sin(pose->headingRad);
+            const double c = std::cos(pose->thetaRad), s = std::sin(pose->thetaRad);
             const double side = a.side == rfid::AntennaSide::Left ? 1.0 : -1.0;
             const Eigen::Vector3d at(pose->xM - s * side * a.offsetM, pose->yM + c * side * a.offsetM, a.heightM);
             const Eigen::Vector3d facing(-s * side, c * side, 0);
@@ -104,7 +104,7 @@ inline std::string posesCsv(const SimRun& run) {
     std::string s = "time_s,x_m,y_m,heading_deg\n";
     char buf[128];
     for (const auto& p : run.poses) {
-        std::snprintf(buf, sizeof buf, "%.3f,%.4f,%.4f,%.3f\n", p.timeS, p.xM, p.yM, p.headingRad * 180 / std::numbers::pi);
+        std::snprintf(buf, sizeof buf, "%.3f,%.4f,%.4f,%.3f\n", p.tS, p.xM, p.yM, p.thetaRad * 180 / std::numbers::pi);
         s += buf;
     }
     return s;

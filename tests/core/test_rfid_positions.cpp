@@ -11,6 +11,8 @@
 #include <sstream>
 
 using namespace scantag::rfid;
+using scantag::interpolatePose;
+using scantag::Pose2D;
 using scantag::testing::kReaderLagS;
 namespace fs = std::filesystem;
 
@@ -44,7 +46,7 @@ TEST(RfidPositions, SampleFilesParse) {
     auto poses = readPoseLog(kSamples / "robot_poses_sample.csv");
     ASSERT_TRUE(poses.ok()) << poses.error().describe();
     ASSERT_EQ(poses->size(), 5u);
-    EXPECT_DOUBLE_EQ((*poses)[3].headingRad, std::numbers::pi / 2);
+    EXPECT_DOUBLE_EQ((*poses)[3].thetaRad, std::numbers::pi / 2);
     auto antennas = readAntennaConfig(kSamples / "robot_antennas_sample.csv");
     ASSERT_TRUE(antennas.ok()) << antennas.error().describe();
     ASSERT_EQ(antennas->size(), 6u);
@@ -78,15 +80,15 @@ TEST(RfidPositions, BadPoseAndAntennaFilesNameLineAndColumn) {
 }
 
 TEST(RfidPositions, PoseInterpolationTakesTheShorterArc) {
-    const std::vector<PoseSample> poses{{0, 0, 0, std::numbers::pi * 0.9}, {2, 2, 4, -std::numbers::pi * 0.9}};
-    const auto mid = poseAt(poses, 1);
+    const std::vector<Pose2D> poses{{0, 0, 0, std::numbers::pi * 0.9}, {2, 2, 4, -std::numbers::pi * 0.9}};
+    const auto mid = interpolatePose(poses, 1);
     ASSERT_TRUE(mid);
     EXPECT_DOUBLE_EQ(mid->xM, 1);
     EXPECT_DOUBLE_EQ(mid->yM, 2);
-    EXPECT_NEAR(std::abs(mid->headingRad), std::numbers::pi, 1e-12);
-    EXPECT_FALSE(poseAt(poses, -0.001));
-    EXPECT_FALSE(poseAt(poses, 2.001));
-    EXPECT_TRUE(poseAt(poses, 2));
+    EXPECT_NEAR(std::abs(mid->thetaRad), std::numbers::pi, 1e-12);
+    EXPECT_FALSE(interpolatePose(poses, -0.001));
+    EXPECT_FALSE(interpolatePose(poses, 2.001));
+    EXPECT_TRUE(interpolatePose(poses, 2));
 }
 
 TEST(RfidPositions, SimulatedRunPlacesEveryTagWithinTolerance) {
@@ -115,7 +117,7 @@ TEST(RfidPositions, SimulatedRunPlacesEveryTagWithinTolerance) {
 }
 
 TEST(RfidPositions, ReadsOutsideThePoseLogOrOnUnknownAntennasAreNotUsed) {
-    const std::vector<PoseSample> poses{{100, 0, 0, 0}, {110, 10, 0, 0}};
+    const std::vector<Pose2D> poses{{100, 0, 0, 0}, {110, 10, 0, 0}};
     const std::vector<AntennaMount> antennas{{1, AntennaSide::Right, 0.2, 1.2, 0.1, 0.8}};
     std::vector<TagRead> reads(4);
     for (auto& r : reads) r.epc = "aaaa";

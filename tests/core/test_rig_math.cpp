@@ -1,6 +1,6 @@
 // Kalman1D against a sequence worked by hand, and pose interpolation on the circle.
 #include "core/io/rig/Kalman1D.h"
-#include "core/io/rig/PoseTrack.h"
+#include "core/geometry/Pose2DTrack.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <vector>
 
-using scantag::io::rig::interpolatePose;
+using scantag::interpolatePose;
 using scantag::io::rig::Kalman1D;
-using scantag::io::rig::Pose2D;
-using scantag::io::rig::wrapAngle;
+using scantag::Pose2D;
+using scantag::wrapAngle;
 
 constexpr double kPi = std::numbers::pi;
 

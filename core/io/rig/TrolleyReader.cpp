@@ -4,7 +4,7 @@
 #include "core/io/IoSupport.h"
 #include "core/io/RigLogIO.h"
 #include "core/io/TextScanner.h"
-#include "core/io/rig/PoseTrack.h"
+#include "core/geometry/Pose2DTrack.h"
 #include "core/io/rig/RigLogText.h"
 
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "core/io/rig/PoseTrack.h"
+#include "core/geometry/Pose2DTrack.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace scantag::io::rig {
+namespace scantag {
 
 double wrapAngle(double rad) {
     constexpr double kTwoPi = 2 * std::numbers::pi;
@@ -34,4 +34,4 @@ std::optional<Pose2D> interpolatePose(std::span<const Pose2D> track, double tS) 
     return p;
 }
 
-} // namespace scantag::io::rig
+} // namespace scantag
