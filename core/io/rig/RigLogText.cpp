@@ -129,6 +129,20 @@ Status RigHeader::numbers(std::string_view key, double* out, int n, bool require
     return {};
 }
 
+Status RigHeader::rangeAndUnits(double& rangeMin, double& rangeMax, bool readRange) const {
+    constexpr double kMaxRangeM = 1e4;
+    if (readRange) {
+        if (Status s = number("range_min_m", rangeMin, false, 0, kMaxRangeM); !s) return s;
+        if (Status s = number("range_max_m", rangeMax, false, 0, kMaxRangeM); !s) return s;
+    }
+    if (!(rangeMin >= 0 && rangeMin < rangeMax && rangeMax <= kMaxRangeM))
+        return error(ErrorCode::MalformedFile, 0,
+                     "valid range interval " + std::to_string(rangeMin) + ".." + std::to_string(rangeMax) + " m is empty or outside 0..10000 m");
+    if (const HeaderEntry* u = find("units"); u && u->value != "m,rad,s")
+        return error(ErrorCode::UnsupportedFormat, u->line, "units '" + std::string(u->value.substr(0, 40)) + "' are not m,rad,s");
+    return {};
+}
+
 void RigHeader::warnUnknown(const std::vector<std::string_view>& known, const TaskContext& ctx) const {
     std::string list;
     for (const HeaderEntry& e : entries_) {

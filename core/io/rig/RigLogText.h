@@ -42,6 +42,10 @@ public:
     Status number(std::string_view key, double& out, bool required, double min, double max, bool* present = nullptr) const;
     // Exactly n comma-separated finite numbers, each of magnitude <= maxAbs.
     Status numbers(std::string_view key, double* out, int n, bool required, double maxAbs) const;
+    // The keys both layouts check first: range_min_m / range_max_m (optional; when absent, or when
+    // `readRange` is false, the values passed in stay) must give a non-empty interval within
+    // 0..10000 m, and `units`, when given, must be m,rad,s.
+    Status rangeAndUnits(double& rangeMin, double& rangeMax, bool readRange) const;
     // Keys other than `known` and not repeatable get one warning listing them (forward compatibility).
     void warnUnknown(const std::vector<std::string_view>& known, const TaskContext& ctx) const;
 

@@ -91,18 +91,11 @@ private:
         if (params_.preferHeaderValues) {
             if (Status s = header_.number("pot_variance_rad2", q_, false, 0, 10); !s) return s;
             if (Status s = header_.number("imu_variance_rad2", r_, false, 0, 10); !s) return s;
-            if (Status s = header_.number("range_min_m", rangeMin_, false, 0, 1e4); !s) return s;
-            if (Status s = header_.number("range_max_m", rangeMax_, false, 0, 1e4); !s) return s;
         }
         if (!(q_ >= 0 && r_ >= 0 && std::isfinite(q_) && std::isfinite(r_) && params_.processVarianceRad2 >= 0 &&
               std::isfinite(params_.processVarianceRad2)))
             return makeError(ErrorCode::InvalidArgument, std::string(kReader) + ": Kalman variances must be finite and >= 0");
-        if (!(rangeMin_ >= 0 && rangeMin_ < rangeMax_ && rangeMax_ <= 1e4))
-            return header_.error(ErrorCode::MalformedFile, 0,
-                                 "valid range interval " + std::to_string(rangeMin_) + ".." + std::to_string(rangeMax_) +
-                                     " m is empty or outside 0..10000 m");
-        if (const HeaderEntry* u = header_.find("units"); u && u->value != "m,rad,s")
-            return header_.error(ErrorCode::UnsupportedFormat, u->line, "units '" + std::string(u->value.substr(0, 40)) + "' are not m,rad,s");
+        if (Status s = header_.rangeAndUnits(rangeMin_, rangeMax_, params_.preferHeaderValues); !s) return s;
 
         std::vector<std::string_view> f;
         for (const HeaderEntry* e : header_.all("station")) {

@@ -57,13 +57,7 @@ private:
         if (Status s = header_.number("scanner_z_m", z, true, -100, 100); !s) return s;
         if (Status s = header_.numbers("mount_xyz_m", t, 3, true, 100); !s) return s;
         if (Status s = header_.numbers("mount_rpy_rad", rpy, 3, true, 10); !s) return s;
-        if (Status s = header_.number("range_min_m", rangeMin_, false, 0, 1e4); !s) return s;
-        if (Status s = header_.number("range_max_m", rangeMax_, false, 0, 1e4); !s) return s;
-        if (!(rangeMin_ < rangeMax_))
-            return header_.error(ErrorCode::MalformedFile, 0,
-                                 "valid range interval " + std::to_string(rangeMin_) + ".." + std::to_string(rangeMax_) + " m is empty");
-        if (const HeaderEntry* u = header_.find("units"); u && u->value != "m,rad,s")
-            return header_.error(ErrorCode::UnsupportedFormat, u->line, "units '" + std::string(u->value.substr(0, 40)) + "' are not m,rad,s");
+        if (Status s = header_.rangeAndUnits(rangeMin_, rangeMax_, true); !s) return s;
         header_.warnUnknown({"rig_id", "units", "columns", "scanner_z_m", "mount_xyz_m", "mount_rpy_rad", "range_min_m", "range_max_m"}, ctx_);
         scannerZ_ = z;
         // Roll about x first, then pitch about y, then yaw about z (the usual aerospace order).
