@@ -12,6 +12,7 @@ set(core_base_sources
 # --- io (PLY, PTX) ---
 set(core_io_sources
   io/IoSupport.cpp
+  io/MappedFile.cpp
   io/PlyHeader.cpp
   io/PlyReader.cpp
   io/PlyWriter.cpp

@@ -23,7 +23,12 @@ Result<ReadOutcome> Importer::read(const fs::path& file, const ParameterSet& par
                           if (f * size > kSlackBytes) m.releaseBefore(std::size_t(f * size - kSlackBytes));
                       },
                       ctx.log};
-    return parse(m.view(), file, params, child);
+    auto out = parse(m.view(), file, params, child);
+    // Whatever the parse made of it, bytes that vanished under the mapping were not the file's.
+    if (m.changed())
+        return detail::fileError(ErrorCode::IoError, info().name + " reader", file, {},
+                                 "the file was truncated (or became unreadable) while it was being read; nothing was loaded");
+    return out;
 }
 
 FunctionImporter::FunctionImporter(FormatInfo info, ConfidenceFn confidence, ParseFn parse, ParameterSet params)

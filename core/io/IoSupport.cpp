@@ -6,12 +6,6 @@
 #include <cstring>
 #include <system_error>
 
-#if defined(__unix__)
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-#endif
 
 namespace scantag::io::detail {
 
@@ -61,62 +55,6 @@ Result<FileBytes> readWholeFile(const fs::path& file, std::string_view reader) {
                          "read " + std::to_string(got) + " of " + std::to_string(out.size) + " bytes");
     out.data[out.size] = '\0';
     return out;
-}
-
-Result<MappedFile> MappedFile::open(const fs::path& file, std::string_view reader) {
-    if (auto st = checkReadableFile(file, reader); !st) return st.error();
-    MappedFile m;
-#if defined(__unix__)
-    // Small files gain nothing from a mapping (and a page per file); so do non-regular ones.
-    constexpr std::size_t kMapAbove = std::size_t(1) << 20;
-    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return fileError(ErrorCode::IoError, reader, file, {}, std::string("cannot open: ") + std::strerror(errno));
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && std::size_t(st.st_size) > kMapAbove) {
-        void* p = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-        if (p != MAP_FAILED) {
-            ::madvise(p, std::size_t(st.st_size), MADV_SEQUENTIAL);
-            m.data_ = static_cast<const char*>(p);
-            m.size_ = std::size_t(st.st_size);
-            m.mapped_ = true;
-        }
-    }
-    ::close(fd); // the mapping keeps the file
-    if (m.mapped_) return m;
-#endif
-    auto bytes = readWholeFile(file, reader);
-    if (!bytes) return bytes.error();
-    m.fallback_ = std::move(bytes.value());
-    m.data_ = m.fallback_.data.get();
-    m.size_ = m.fallback_.size;
-    return m;
-}
-
-MappedFile::MappedFile(MappedFile&& o) noexcept
-    : data_(o.data_), size_(o.size_), mapped_(o.mapped_), released_(o.released_), fallback_(std::move(o.fallback_)) {
-    o.data_ = nullptr;
-    o.size_ = 0;
-    o.mapped_ = false;
-}
-
-MappedFile::~MappedFile() {
-#if defined(__unix__)
-    if (mapped_) ::munmap(const_cast<char*>(data_), size_);
-#endif
-}
-
-void MappedFile::releaseBefore(std::size_t offset) {
-#if defined(__unix__)
-    // Whole pages only, and in steps of 2 MiB so the syscall stays rare (one per ~100k points).
-    constexpr std::size_t kStep = std::size_t(2) << 20;
-    if (!mapped_ || offset > size_ || offset < released_ + kStep) return;
-    const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
-    const std::size_t end = offset / page * page;
-    ::madvise(const_cast<char*>(data_) + released_, end - released_, MADV_DONTNEED);
-    released_ = end;
-#else
-    (void)offset;
-#endif
 }
 
 Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& first) {

@@ -30,8 +30,13 @@ Result<FileBytes> readWholeFile(const std::filesystem::path& file, std::string_v
 // first-touching new memory is the dominant cost of loading in our VMs (docs/benchmarks.md).
 // releaseBefore() lets the parser's progress drop pages it has passed from the resident set; it
 // is only a hint (pages read again come back from the page cache), so correctness never depends
-// on it. Caveat of any mapping: a file truncated by another process while it is parsed raises
-// SIGBUS. Not copyable; movable.
+// on it. Not copyable; movable.
+//
+// A file truncated by another process while it is mapped would raise SIGBUS on the first touch of
+// a vanished page and kill the application. A process-wide SIGBUS handler (installed with the first
+// mapping, chaining to any earlier handler for faults elsewhere) puts zero pages in their place
+// and marks the mapping, so the parse runs on to its end over zeros (every parser is fuzzed, so
+// zeros cannot crash or hang it) and changed() then says the result must be thrown away.
 class MappedFile {
 public:
     static Result<MappedFile> open(const std::filesystem::path& file, std::string_view reader);
@@ -41,14 +46,21 @@ public:
     ~MappedFile();
 
     std::string_view view() const { return {data_, size_}; }
-    // Hint: the parser is done with bytes [0, offset) for now.
+    // Hint: the parser is done with bytes [0, offset) for now. One caller thread.
     void releaseBefore(std::size_t offset);
+    // Hint: the parser is done with bytes [begin, end) for now. Any thread.
+    void releaseRange(std::size_t begin, std::size_t end);
+    // True when the file shrank since open() (a page vanished under the mapping, or the size the
+    // file has now is smaller): the bytes parsed were not the file's, so the parse is invalid.
+    bool changed() const;
 
 private:
     MappedFile() = default;
     const char* data_ = nullptr;
     std::size_t size_ = 0;
     bool mapped_ = false;
+    int fd_ = -1;
+    int guardSlot_ = -1;
     std::size_t released_ = 0;
     FileBytes fallback_;
 };

@@ -10,7 +10,7 @@ scantag_add_test(NAME test_core_view LABEL core
   LIBS scantag::core)
 
 scantag_add_test(NAME test_core_io LABEL core
-  SOURCES test_io_ptx.cpp test_io_ply.cpp test_io_roundtrip.cpp test_io_robustness.cpp
+  SOURCES test_io_ptx.cpp test_io_ply.cpp test_io_roundtrip.cpp test_io_robustness.cpp test_io_mapped_file.cpp
   LIBS scantag::core)
 
 scantag_add_test(NAME test_core_sim LABEL core
