@@ -111,6 +111,12 @@ std::uint32_t rgbBitsOf(const std::uint8_t* p) {
     return bits;
 }
 
+std::uint8_t toByte(double v) {
+    if (!(v > 0)) return 0;
+    if (v >= 255) return 255;
+    return std::uint8_t(v + 0.5);
+}
+
 // Turns decoded values into the cloud: origin offset, NaN policy, grid cells.
 class PointSink {
 public:
@@ -153,12 +159,6 @@ public:
     std::size_t dropped() const { return dropped_; }
 
 private:
-    static std::uint8_t toByte(double v) {
-        if (!(v > 0)) return 0;
-        if (v >= 255) return 255;
-        return std::uint8_t(v + 0.5);
-    }
-
     Cloud& cloud_;
     bool hasI_, hasRgb_, channels_, hasN_;
     double channelScale_[3] = {1, 1, 1};
@@ -254,25 +254,175 @@ private:
         if (std::uint64_t(raw) > kLzfMaxExpansion * std::uint64_t(packed) + 8)
             return byteError(at + 4, "uncompressed size " + std::to_string(raw) + " is impossible for " + std::to_string(packed) +
                                          " bytes of LZF data");
-        auto plain = std::make_unique_for_overwrite<std::uint8_t[]>(std::size_t(raw) + 1);
+        return decodePlanes(cloud, bytes_.data() + at + 8, packed, raw, at + 8);
+    }
+
+    // PCL stores each field as a plane: all points' values of field 0, then of field 1, ... The
+    // LZF stream is decoded in windows and each piece of a plane goes straight to its attribute
+    // array at the point's file index; a last pass drops non-finite points and closes the gaps.
+    // No buffer of the decoded size exists, so the load costs about the cloud, in time and memory.
+    // x, y and z come in separate planes, long before a point is whole, so each axis takes its
+    // origin offset from its own first finite value (the chooseOrigin rule applied per axis).
+    Status decodePlanes(Cloud& cloud, const char* packedData, std::size_t packed, std::size_t raw, std::size_t at) {
+        const std::size_t n = std::size_t(h_.points);
+        const bool hasI = m_.field[RI] >= 0, channels = m_.channels(), hasRgb = m_.rgb >= 0 || channels, hasN = m_.normals();
+        if (h_.height > 1) {
+            cloud.grid.rows = int(h_.height);
+            cloud.grid.cols = int(h_.width);
+            cloud.grid.cellToPoint.assign(n, -1);
+        }
+        cloud.reserve(n, hasI, hasRgb, hasN);
+        cloud.positions.resize(n);
+        if (hasI) cloud.intensity.resize(n);
+        if (hasRgb) cloud.rgb.resize(n);
+        if (hasN) cloud.normals.resize(n);
+
+        std::vector<Plane> planes;
+        for (std::size_t f = 0; f < h_.fields.size(); ++f) {
+            const PcdField& fd = h_.fields[f];
+            Plane p{fd.offset * n, (fd.offset + fd.bytes()) * n, fd.bytes(), -1, fd};
+            for (int r = 0; r < kScalarRoles; ++r)
+                if (m_.field[r] == int(f)) p.role = r;
+            if (m_.rgb == int(f)) p.role = kScalarRoles;
+            if (p.begin < p.end) planes.push_back(p);
+        }
+        std::size_t plane = 0;
+        const LzfChunkFn take = [&](const std::uint8_t* data, std::size_t offset, std::size_t len) -> std::ptrdiff_t {
+            ctx_.report((double(at) + double(packed) * double(offset) / double(raw)) / double(bytes_.size()));
+            if (ctx_.cancelled()) return -1;
+            const std::size_t stop = offset + len;
+            std::size_t cur = offset;
+            while (cur < stop && plane < planes.size()) {
+                const Plane& p = planes[plane];
+                const std::size_t upTo = std::min(stop, p.end);
+                if (p.role < 0) {
+                    cur = upTo; // a field we do not keep: no value boundaries to respect
+                } else {
+                    const std::size_t values = (upTo - cur) / p.valueBytes;
+                    if (values == 0) break; // a value straddles the chunk end: it comes again
+                    scatter(cloud, p, data + (cur - offset), (cur - p.begin) / p.valueBytes, values);
+                    cur += values * p.valueBytes;
+                }
+                if (cur == p.end) ++plane;
+            }
+            return std::ptrdiff_t(cur - offset);
+        };
         std::string problem;
         std::size_t problemAt = 0;
-        const auto* in = reinterpret_cast<const std::uint8_t*>(bytes_.data()) + at + 8;
-        const std::ptrdiff_t got = raw ? lzfDecompress(in, packed, plain.get(), raw, problem, problemAt) : 0;
-        if (got < 0) return byteError(at + 8 + problemAt, "LZF data is corrupt: " + problem);
-        if (std::size_t(got) != raw)
-            return byteError(at + 8, "LZF data decodes to " + std::to_string(got) + " bytes, the header says " + std::to_string(raw));
-        // PCL stores each field as a plane: all points' values of field 0, then of field 1, ...
-        const std::uint8_t* base[kScalarRoles + 1] = {};
-        std::size_t step[kScalarRoles + 1] = {};
-        for (int r = 0; r <= kScalarRoles; ++r) {
-            const int f = r < kScalarRoles ? m_.field[r] : m_.rgb;
-            if (f < 0) continue;
-            const PcdField& fd = h_.fields[std::size_t(f)];
-            base[r] = plain.get() + fd.offset * std::size_t(h_.points);
-            step[r] = fd.bytes();
+        const auto* in = reinterpret_cast<const std::uint8_t*>(packedData);
+        const std::ptrdiff_t got = raw ? lzfDecodeStream(in, packed, raw, take, problem, problemAt) : 0;
+        if (got == kLzfStopped) return cancelled();
+        if (got < 0) return byteError(at + problemAt, "LZF data is corrupt: " + problem);
+        if (std::size_t(got) != raw || plane != planes.size())
+            return byteError(at, "LZF data decodes to " + std::to_string(got) + " bytes, the header says " + std::to_string(raw));
+        cloud.origin = Eigen::Vector3d(axisOrigin_[0], axisOrigin_[1], axisOrigin_[2]);
+        dropNonFinite(cloud);
+        return {};
+    }
+
+    struct Plane {
+        std::size_t begin, end, valueBytes;
+        int role; // a Role, kScalarRoles for packed rgb, -1 when unused
+        const PcdField& field;
+    };
+
+    template <typename F>
+    static void visitType(const PcdField& f, F&& fn) {
+        switch (f.type) {
+        case 'F': f.size == 8 ? fn(double{}) : fn(float{}); return;
+        case 'U':
+            switch (f.size) {
+            case 1: fn(std::uint8_t{}); return;
+            case 2: fn(std::uint16_t{}); return;
+            case 4: fn(std::uint32_t{}); return;
+            default: fn(std::uint64_t{}); return;
+            }
+        default:
+            switch (f.size) {
+            case 1: fn(std::int8_t{}); return;
+            case 2: fn(std::int16_t{}); return;
+            case 4: fn(std::int32_t{}); return;
+            default: fn(std::int64_t{}); return;
+            }
         }
-        return planes(cloud, base, step, at, avail);
+    }
+
+    // Values [first, first + count) of one plane into their attribute slots.
+    void scatter(Cloud& cloud, const Plane& p, const std::uint8_t* src, std::size_t first, std::size_t count) {
+        if (p.role == kScalarRoles) {
+            Rgb8* out = cloud.rgb.data() + first;
+            for (std::size_t i = 0; i < count; ++i) {
+                const std::uint32_t bits = rgbBitsOf(src + 4 * i);
+                out[i] = {std::uint8_t(bits >> 16), std::uint8_t(bits >> 8), std::uint8_t(bits)};
+            }
+            return;
+        }
+        visitType(p.field, [&](auto tag) {
+            using T = decltype(tag);
+            auto each = [&](auto&& put) {
+                for (std::size_t i = 0; i < count; ++i) {
+                    T v;
+                    std::memcpy(&v, src + i * sizeof(T), sizeof(T));
+                    put(first + i, double(v));
+                }
+            };
+            switch (p.role) {
+            case RX:
+            case RY:
+            case RZ: {
+                const int a = p.role - RX;
+                each([&](std::size_t k, double v) {
+                    if (!axisOriginSet_[a] && std::isfinite(v)) {
+                        axisOrigin_[a] = chooseOrigin(Eigen::Vector3d(v, 0, 0)).x();
+                        axisOriginSet_[a] = true;
+                    }
+                    cloud.positions[k][a] = float(v - axisOrigin_[a]);
+                });
+                break;
+            }
+            case RI: each([&](std::size_t k, double v) { cloud.intensity[k] = float(v); }); break;
+            case RNX:
+            case RNY:
+            case RNZ: {
+                const int a = p.role - RNX;
+                each([&](std::size_t k, double v) { cloud.normals[k][a] = float(v); });
+                break;
+            }
+            case RR:
+            case RG:
+            case RB: {
+                const int c = p.role - RR;
+                const double scale = m_.channelScale[c];
+                each([&](std::size_t k, double v) { cloud.rgb[k][std::size_t(c)] = toByte(v * scale); });
+                break;
+            }
+            default: break;
+            }
+        });
+    }
+
+    // Points whose x, y or z is not finite (in the file, or past float range from the origin)
+    // leave the cloud; the others move down over the gaps, and grid cells learn their index.
+    void dropNonFinite(Cloud& cloud) {
+        const std::size_t n = cloud.positions.size();
+        const bool organised = cloud.isOrganised();
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!cloud.positions[i].allFinite()) continue;
+            if (k != i) {
+                cloud.positions[k] = cloud.positions[i];
+                if (cloud.hasIntensity()) cloud.intensity[k] = cloud.intensity[i];
+                if (cloud.hasRgb()) cloud.rgb[k] = cloud.rgb[i];
+                if (cloud.hasNormals()) cloud.normals[k] = cloud.normals[i];
+            }
+            if (organised) cloud.grid.cellToPoint[i] = std::int32_t(k);
+            ++k;
+        }
+        dropped_ = n - k;
+        cloud.positions.resize(k);
+        if (cloud.hasIntensity()) cloud.intensity.resize(k);
+        if (cloud.hasRgb()) cloud.rgb.resize(k);
+        if (cloud.hasNormals()) cloud.normals.resize(k);
     }
 
     static bool isSep(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == '\v' || c == '\f'; }
@@ -388,6 +538,8 @@ private:
     const PcdHeader& h_;
     const FieldMap& m_;
     std::size_t dropped_ = 0;
+    double axisOrigin_[3] = {0, 0, 0};
+    bool axisOriginSet_[3] = {false, false, false};
 };
 
 Eigen::Isometry3d viewpointPose(const PcdHeader& h) {
