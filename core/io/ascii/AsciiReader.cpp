@@ -1,7 +1,9 @@
-// ASCII point tables. The text is parsed in place (no line copies): a memchr-based newline count
-// sizes the output once, then each half of the data is parsed straight into its slice of the final
-// arrays, and the second slice is moved down over the gap the first left (its blank and bad lines).
-// That keeps one allocation per attribute and a result independent of the thread count.
+// ASCII point tables. The text is parsed in place (no line copies), in blocks of about 1 MiB cut at
+// line ends. Two threads take blocks in turn, each parses its block into its own small staging
+// arrays (hot in cache), then appends them to the cloud when every earlier block has been
+// appended. So the file is touched once, front to back by both threads together, the pages behind
+// the last appended block can leave the resident set, and the cloud fills in file order: the result
+// does not depend on the thread count.
 #include "core/io/AsciiIO.h"
 
 #include "core/io/IoSupport.h"
@@ -9,6 +11,7 @@
 #include "core/io/ascii/AsciiLine.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -22,33 +25,19 @@ using namespace ascii;
 
 namespace {
 
-// Below this much text a second thread costs more than it saves.
-constexpr std::size_t kParallelBytes = 1u << 20;
+constexpr std::size_t kBlockBytes = std::size_t(1) << 20;
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-std::size_t countNewlines(const char* p, const char* end) {
-    std::size_t n = 0;
-    while (p < end) {
-        const void* q = std::memchr(p, '\n', std::size_t(end - p));
-        if (!q) break;
-        ++n;
-        p = static_cast<const char*>(q) + 1;
-    }
-    return n;
-}
-
-struct Chunk {
-    const char* begin = nullptr;
-    const char* end = nullptr;
-    std::size_t newlines = 0;
-    std::size_t capacity = 0; // upper bound on the points this chunk can hold
-    std::size_t outBase = 0;  // first output slot
-    // Results.
-    std::size_t points = 0, badLines = 0, numberLines = 0, nonFinite = 0;
-    std::size_t firstBadRel = kNone; // 0-based line within the chunk
+// One thread's parse of one block, before it joins the cloud.
+struct Staging {
+    std::vector<Eigen::Vector3f> positions;
+    std::vector<float> intensity;
+    std::vector<Rgb8> rgb;
+    std::vector<Eigen::Vector3f> normals;
+    std::size_t points = 0, lines = 0, badLines = 0, numberLines = 0, nonFinite = 0;
+    std::size_t firstBadRel = kNone; // 0-based line within the block
     std::string firstBadWhat;
     float iMin = std::numeric_limits<float>::infinity(), iMax = -std::numeric_limits<float>::infinity();
-    bool cancelled = false;
 };
 
 class AsciiParser {
@@ -63,84 +52,52 @@ public:
         Cloud& cloud = scan.cloud;
         cloud.origin = chooseOrigin(Eigen::Vector3d(L_.firstPoint[0], L_.firstPoint[1], L_.firstPoint[2]));
         origin_ = cloud.origin;
+        cloud_ = &cloud;
 
         const char* begin = bytes_.data() + L_.dataOffset;
         const char* end = bytes_.data() + bytes_.size();
-        Chunk chunks[2];
-        int nChunks = 1;
-        chunks[0].begin = begin;
-        chunks[0].end = end;
-        if (std::size_t(end - begin) >= kParallelBytes && std::thread::hardware_concurrency() >= 2) {
-            const void* nl = std::memchr(begin + (end - begin) / 2, '\n', std::size_t(end - (begin + (end - begin) / 2)));
-            if (nl) {
-                chunks[0].end = static_cast<const char*>(nl) + 1;
-                chunks[1].begin = chunks[0].end;
-                chunks[1].end = end;
-                nChunks = chunks[1].begin < end ? 2 : 1;
-                if (nChunks == 1) chunks[0].end = end;
+        for (const char* b = begin; b < end;) {
+            const char* cut = b + std::min(kBlockBytes, std::size_t(end - b));
+            if (cut < end) {
+                const void* nl = std::memchr(cut, '\n', std::size_t(end - cut));
+                cut = nl ? static_cast<const char*>(nl) + 1 : end;
             }
+            blocks_.push_back({b, cut});
+            b = cut;
         }
-        forEachChunk(chunks, nChunks, [](Chunk& c) { c.newlines = countNewlines(c.begin, c.end); });
-
         // Each point line holds `columns` numbers and a gap between each: at least 2*columns bytes
-        // with its '\n'. Bounding by bytes as well as by lines keeps a file of blank lines from
-        // reserving 20 bytes per byte.
-        std::size_t total = 0;
-        for (int i = 0; i < nChunks; ++i) {
-            Chunk& c = chunks[i];
-            const std::size_t byBytes = (std::size_t(c.end - c.begin) + 1) / (2 * std::size_t(L_.columns));
-            c.capacity = std::min(c.newlines + 1, byBytes);
-            c.outBase = total;
-            total += c.capacity;
+        // with its '\n', so this bounds the points of any text of that size. Reserving only
+        // claims address space; pages become resident as the points arrive.
+        const std::size_t bound = (std::size_t(end - begin) + blocks_.size()) / (2 * std::size_t(L_.columns)) + 1;
+        cloud.reserve(bound, L_.has(CI), L_.hasRgb(), L_.hasNormals());
+
+        const bool two = blocks_.size() >= 2 && std::thread::hardware_concurrency() >= 2;
+        if (two) {
+            std::thread worker([this] { work(); });
+            work();
+            worker.join();
+        } else {
+            work();
         }
-        cloud.reserve(total, L_.has(CI), L_.hasRgb(), L_.hasNormals());
-        cloud.positions.resize(total);
-        if (L_.has(CI)) cloud.intensity.resize(total);
-        if (L_.hasRgb()) cloud.rgb.resize(total);
-        if (L_.hasNormals()) cloud.normals.resize(total);
-        cloud_ = &cloud;
-
-        forEachChunk(chunks, nChunks, [this, &chunks](Chunk& c) { parse(c, &c == &chunks[0]); });
-
-        for (int i = 0; i < nChunks; ++i)
-            if (chunks[i].cancelled) return fileError(ErrorCode::Cancelled, kAsciiReader, file_, {}, "cancelled");
-
-        std::size_t points = chunks[0].points, bad = chunks[0].badLines, lines = chunks[0].numberLines + chunks[0].badLines;
-        std::size_t nonFinite = chunks[0].nonFinite;
-        std::size_t firstBadLine = chunks[0].firstBadRel == kNone ? kNone : L_.dataLine + chunks[0].firstBadRel;
-        std::string firstBadWhat = chunks[0].firstBadWhat;
-        float iMin = chunks[0].iMin, iMax = chunks[0].iMax;
-        if (nChunks == 2) {
-            const Chunk& c = chunks[1];
-            compact(c.outBase, points, c.points);
-            points += c.points;
-            bad += c.badLines;
-            lines += c.numberLines + c.badLines;
-            nonFinite += c.nonFinite;
-            if (firstBadLine == kNone && c.firstBadRel != kNone) {
-                firstBadLine = L_.dataLine + chunks[0].newlines + c.firstBadRel;
-                firstBadWhat = c.firstBadWhat;
-            }
-            iMin = std::min(iMin, c.iMin);
-            iMax = std::max(iMax, c.iMax);
-        }
-        truncate(points);
+        if (cancelled_.load()) return fileError(ErrorCode::Cancelled, kAsciiReader, file_, {}, "cancelled");
 
         const std::string where = std::string(kAsciiReader) + ": " + file_.filename().string() + ": ";
-        if (bad * 2 > lines)
-            return fileError(ErrorCode::MalformedFile, kAsciiReader, file_, "line " + std::to_string(firstBadLine),
-                             firstBadWhat + "; " + std::to_string(bad) + " of " + std::to_string(lines) +
+        if (bad_ * 2 > lines_)
+            return fileError(ErrorCode::MalformedFile, kAsciiReader, file_, "line " + std::to_string(firstBadLine_),
+                             firstBadWhat_ + "; " + std::to_string(bad_) + " of " + std::to_string(lines_) +
                                  " point lines are malformed, so this is not a point table of " + std::to_string(L_.columns) + " columns");
-        if (bad)
-            ctx_.warn(where + "skipped " + std::to_string(bad) + " malformed line" + (bad == 1 ? "" : "s") + ", the first at line " +
-                      std::to_string(firstBadLine) + " (" + firstBadWhat + ")");
-        if (nonFinite)
-            ctx_.warn(where + "dropped " + std::to_string(nonFinite) + " point" + (nonFinite == 1 ? "" : "s") + " with a non-finite or out of range x, y or z");
-        if (L_.countLine && L_.declaredCount != points + nonFinite)
+        if (bad_)
+            ctx_.warn(where + "skipped " + std::to_string(bad_) + " malformed line" + (bad_ == 1 ? "" : "s") + ", the first at line " +
+                      std::to_string(firstBadLine_) + " (" + firstBadWhat_ + ")");
+        if (nonFinite_)
+            ctx_.warn(where + "dropped " + std::to_string(nonFinite_) + " point" + (nonFinite_ == 1 ? "" : "s") +
+                      " with a non-finite or out of range x, y or z");
+        const std::size_t points = cloud.size();
+        if (L_.countLine && L_.declaredCount != points + nonFinite_)
             ctx_.warn(where + "line " + std::to_string(L_.dataLine - 1) + ": the PTS count line says " + std::to_string(L_.declaredCount) +
-                      " points, the file holds " + std::to_string(points + nonFinite));
+                      " points, the file holds " + std::to_string(points + nonFinite_));
 
-        if (L_.has(CI)) normaliseIntensity(cloud.intensity, format == "pts", iMin, iMax);
+        if (L_.has(CI)) normaliseIntensity(cloud.intensity, format == "pts", iMin_, iMax_);
         if (auto s = cloud.validate(where.substr(0, where.size() - 2)); !s) return s.error();
         ReadOutcome out;
         out.format = std::move(format);
@@ -150,40 +107,46 @@ public:
     }
 
 private:
-    template <typename F>
-    static void forEachChunk(Chunk* chunks, int n, F f) {
-        if (n == 1) {
-            f(chunks[0]);
-            return;
+    struct Block {
+        const char* begin;
+        const char* end;
+    };
+
+    // Both threads run this: take the next block, parse it, wait for its turn, append it.
+    void work() {
+        Staging st;
+        for (;;) {
+            const std::size_t b = nextBlock_.fetch_add(1);
+            if (b >= blocks_.size()) return;
+            if (!cancelled_.load()) parse(blocks_[b], st);
+            for (std::size_t t = turn_.load(std::memory_order_acquire); t != b; t = turn_.load(std::memory_order_acquire))
+                turn_.wait(t, std::memory_order_acquire);
+            if (!cancelled_.load()) append(blocks_[b], st);
+            turn_.store(b + 1, std::memory_order_release);
+            turn_.notify_all();
         }
-        std::thread worker([&] { f(chunks[1]); });
-        f(chunks[0]);
-        worker.join();
     }
 
-    // Runs on the calling thread for chunk 0 (which alone reports progress) and on a worker for
-    // chunk 1; each writes only its own slots [outBase, outBase + capacity).
-    void parse(Chunk& c, bool reports) {
-        const char* p = c.begin;
-        const char* const end = c.end;
+    void parse(const Block& blk, Staging& c) {
+        const char* p = blk.begin;
+        const char* const end = blk.end;
         const char sep = L_.separator;
         const int columns = L_.columns, keep = L_.neededColumns;
         const int cx = L_.column[CX], cy = L_.column[CY], cz = L_.column[CZ], ci = L_.column[CI];
         const bool rgb = L_.hasRgb(), normals = L_.hasNormals();
-        Cloud& cloud = *cloud_;
+        const std::size_t cap = (std::size_t(end - p) + 1) / (2 * std::size_t(columns)) + 1;
+        if (c.positions.size() < cap) {
+            c.positions.resize(cap);
+            if (ci >= 0) c.intensity.resize(cap);
+            if (rgb) c.rgb.resize(cap);
+            if (normals) c.normals.resize(cap);
+        }
+        c.points = c.lines = c.badLines = c.numberLines = c.nonFinite = 0;
+        c.firstBadRel = kNone;
         double v[64];
         std::string_view badTok;
-        std::size_t line = 0, k = c.outBase;
-        const std::size_t limit = c.outBase + c.capacity;
-        for (std::size_t tick = 0; p < end; ++line) {
-            if (++tick == kProgressStride) {
-                tick = 0;
-                if (ctx_.cancelled()) {
-                    c.cancelled = true;
-                    return;
-                }
-                if (reports) ctx_.report(double(p - c.begin) / double(end - c.begin));
-            }
+        std::size_t line = 0, k = 0;
+        for (; p < end; ++line) {
             int n = 0;
             const LineKind kind = scanLine(p, end, sep, v, keep, n, badTok);
             if (kind == LineKind::Blank) continue;
@@ -202,44 +165,57 @@ private:
                 ++c.nonFinite;
                 continue;
             }
-            if (k >= limit) break; // cannot happen (capacity is a proven bound); never write past the slice
-            cloud.positions[k] = rel;
+            if (k >= cap) break; // cannot happen (cap is a proven bound); never write past the staging
+            c.positions[k] = rel;
             if (ci >= 0) {
                 const float i = float(v[ci]);
-                cloud.intensity[k] = i;
+                c.intensity[k] = i;
                 if (std::isfinite(i)) {
                     c.iMin = std::min(c.iMin, i);
                     c.iMax = std::max(c.iMax, i);
                 }
             }
-            if (rgb) cloud.rgb[k] = {toByte(v[L_.column[CR]]), toByte(v[L_.column[CG]]), toByte(v[L_.column[CB]])};
-            if (normals) cloud.normals[k] = Eigen::Vector3f(float(v[L_.column[CNX]]), float(v[L_.column[CNY]]), float(v[L_.column[CNZ]]));
+            if (rgb) c.rgb[k] = {toByte(v[L_.column[CR]]), toByte(v[L_.column[CG]]), toByte(v[L_.column[CB]])};
+            if (normals) c.normals[k] = Eigen::Vector3f(float(v[L_.column[CNX]]), float(v[L_.column[CNY]]), float(v[L_.column[CNZ]]));
             ++k;
         }
-        c.points = k - c.outBase;
+        c.points = k;
+        c.lines = line;
+    }
+
+    template <typename T>
+    static void appendFirst(std::vector<T>& to, const std::vector<T>& from, std::size_t n) {
+        to.insert(to.end(), from.begin(), from.begin() + std::ptrdiff_t(n));
+    }
+
+    // Runs in block order, one block at a time (the turn counter orders the threads), so the
+    // totals, progress and cancel check need no lock.
+    void append(const Block& blk, const Staging& c) {
+        Cloud& cloud = *cloud_;
+        appendFirst(cloud.positions, c.positions, c.points);
+        if (L_.has(CI)) appendFirst(cloud.intensity, c.intensity, c.points);
+        if (L_.hasRgb()) appendFirst(cloud.rgb, c.rgb, c.points);
+        if (L_.hasNormals()) appendFirst(cloud.normals, c.normals, c.points);
+        if (firstBadLine_ == kNone && c.firstBadRel != kNone) {
+            firstBadLine_ = L_.dataLine + linesBefore_ + c.firstBadRel;
+            firstBadWhat_ = c.firstBadWhat;
+        }
+        linesBefore_ += c.lines;
+        bad_ += c.badLines;
+        lines_ += c.numberLines + c.badLines;
+        nonFinite_ += c.nonFinite;
+        iMin_ = std::min(iMin_, c.iMin);
+        iMax_ = std::max(iMax_, c.iMax);
+        // Progress is the fraction of the bytes consumed, which Importer::read also uses to let
+        // the pages behind leave the resident set.
+        ctx_.report(double(blk.end - bytes_.data()) / double(bytes_.size()));
+        if (ctx_.cancelled()) cancelled_.store(true);
     }
 
     static std::uint8_t toByte(double v) {
         if (!(v > 0)) return 0;
         if (v >= 255) return 255;
         return std::uint8_t(v + 0.5);
-    }
-
-    template <typename T>
-    static void moveDown(std::vector<T>& a, std::size_t from, std::size_t to, std::size_t n) {
-        if (!a.empty() && from != to) std::copy(a.begin() + std::ptrdiff_t(from), a.begin() + std::ptrdiff_t(from + n), a.begin() + std::ptrdiff_t(to));
-    }
-    void compact(std::size_t from, std::size_t to, std::size_t n) {
-        moveDown(cloud_->positions, from, to, n);
-        moveDown(cloud_->intensity, from, to, n);
-        moveDown(cloud_->rgb, from, to, n);
-        moveDown(cloud_->normals, from, to, n);
-    }
-    void truncate(std::size_t n) {
-        cloud_->positions.resize(n);
-        if (cloud_->hasIntensity()) cloud_->intensity.resize(n);
-        if (cloud_->hasRgb()) cloud_->rgb.resize(n);
-        if (cloud_->hasNormals()) cloud_->normals.resize(n);
     }
 
     static void normaliseIntensity(std::vector<float>& in, bool pts, float lo, float hi) {
@@ -265,6 +241,14 @@ private:
     const AsciiLayout& L_;
     Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
     Cloud* cloud_ = nullptr;
+    std::vector<Block> blocks_;
+    std::atomic<std::size_t> nextBlock_{0}, turn_{0};
+    std::atomic<bool> cancelled_{false};
+    // Totals, written by append() only.
+    std::size_t linesBefore_ = 0, bad_ = 0, lines_ = 0, nonFinite_ = 0;
+    std::size_t firstBadLine_ = kNone;
+    std::string firstBadWhat_;
+    float iMin_ = std::numeric_limits<float>::infinity(), iMax_ = -std::numeric_limits<float>::infinity();
 };
 
 std::string formatFor(const fs::path& file, bool countLine) {
