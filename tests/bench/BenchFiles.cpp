@@ -205,6 +205,7 @@ Result<std::vector<BenchFile>> prepareFiles(const fs::path& dir, std::size_t n) 
     const std::string stem = "room_" + std::to_string(n);
     std::vector<BenchFile> files = {
         {"PLY binary", "ply", dir / (stem + ".ply"), n},
+        {"PCD ascii", "pcd", dir / (stem + "_ascii.pcd"), n},
         {"PCD binary", "pcd", dir / (stem + ".pcd"), n},
         {"PCD binary_compressed", "pcd", dir / (stem + "_compressed.pcd"), n},
         {"E57", "e57", dir / (stem + ".e57"), n},
@@ -222,7 +223,11 @@ Result<std::vector<BenchFile>> prepareFiles(const fs::path& dir, std::size_t n) 
         if (fs::exists(f.path)) continue;
         Status s;
         if (f.kind == "ply") s = io::writePly(f.path, scan, true);
-        else if (f.kind == "pcd") s = writePcdWithPcl(f.path, scan.cloud, f.label.find("compressed") != std::string::npos);
+        else if (f.kind == "pcd")
+            s = writePcdWithPcl(f.path, scan.cloud,
+                                f.label.find("compressed") != std::string::npos ? PcdData::BinaryCompressed
+                                : f.label.find("ascii") != std::string::npos    ? PcdData::Ascii
+                                                                                : PcdData::Binary);
         else if (f.kind == "e57") s = writeE57(f.path, scan.cloud);
         else if (f.kind == "las") s = writeLas(f.path, scan.cloud);
         else s = writeText(f.path, scan.cloud, f.kind == "pts");

@@ -24,7 +24,7 @@ struct BenchFile {
 };
 
 // Writes the files that are missing into `dir` and returns them all. PLY through our writer, PCD
-// through PCL's writer (binary and binary_compressed, fields x y z intensity rgb), E57 and LAS
+// through PCL's writer (ascii, binary and binary_compressed, fields x y z intensity rgb), E57 and LAS
 // through the synthetic writers in tests/support, PTS (x y z i r g b) and XYZ (x y z) as text.
 Result<std::vector<BenchFile>> prepareFiles(const std::filesystem::path& dir, std::size_t n);
 

@@ -9,7 +9,7 @@
 
 namespace scantag::bench {
 
-Status writePcdWithPcl(const std::filesystem::path& file, const Cloud& cloud, bool compressed) {
+Status writePcdWithPcl(const std::filesystem::path& file, const Cloud& cloud, PcdData data) {
     pcl::PCLPointCloud2 blob;
     blob.width = std::uint32_t(cloud.size());
     blob.height = 1;
@@ -35,7 +35,9 @@ Status writePcdWithPcl(const std::filesystem::path& file, const Cloud& cloud, bo
         std::memcpy(p + 16, &bits, 4);
     }
     pcl::PCDWriter w;
-    const int rc = compressed ? w.writeBinaryCompressed(file.string(), blob) : w.writeBinary(file.string(), blob);
+    const int rc = data == PcdData::BinaryCompressed ? w.writeBinaryCompressed(file.string(), blob)
+                   : data == PcdData::Binary           ? w.writeBinary(file.string(), blob)
+                                                       : w.writeASCII(file.string(), blob);
     if (rc != 0) return makeError(ErrorCode::IoError, "bench: PCL could not write " + file.string());
     return {};
 }

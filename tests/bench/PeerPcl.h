@@ -9,9 +9,11 @@
 
 namespace scantag::bench {
 
-// Fields x y z intensity (F4) and rgb (PCL's float-packed colour), DATA binary or binary_compressed,
-// through pcl::PCDWriter.
-Status writePcdWithPcl(const std::filesystem::path& file, const Cloud& cloud, bool compressed);
+enum class PcdData { Ascii, Binary, BinaryCompressed };
+
+// Fields x y z intensity (F4) and rgb (PCL's float-packed colour), DATA ascii, binary or
+// binary_compressed, through pcl::PCDWriter.
+Status writePcdWithPcl(const std::filesystem::path& file, const Cloud& cloud, PcdData data);
 
 // PCL's two ways to load: into the untyped pcl::PCLPointCloud2 (a byte blob, PCL's fastest path),
 // and into pcl::PointCloud<pcl::PointXYZI> (what most PCL code does; the blob plus a conversion).
