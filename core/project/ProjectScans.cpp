@@ -11,6 +11,7 @@
 #include <sys/mman.h>
 
 #include <array>
+#include <cstring>
 #include <deque>
 #include <future>
 #include <sstream>
@@ -92,7 +93,8 @@ void sizeForDecode(std::vector<T>& v, std::size_t n) {
 
 } // namespace
 
-Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksum, const TaskContext& ctx) {
+Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksum, const TaskContext& ctx,
+                              const Eigen::Isometry3d* worldFromScan) {
     const std::string what = "scan '" + scan.name + "'";
     if (scan.name.empty()) return fail(ErrorCode::InvalidArgument, "a scan needs a name");
     if (auto st = scan.cloud.validate(db_->subject() + ": " + what); !st)
@@ -121,7 +123,7 @@ Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksu
         }
         auto& cloud = const_cast<Cloud&>(scan.cloud); // fieldViews only reads here
         const auto views = fieldViews(cloud);
-        const auto pose = detail::poseBlob(scan.worldFromScan);
+        const auto pose = detail::poseBlob(worldFromScan ? *worldFromScan : scan.worldFromScan);
         const auto scanner = detail::vecBlob(scan.scannerOrigin);
         const auto origin = detail::vecBlob(scan.cloud.origin);
         Stmt ins(*db_, "INSERT INTO scans(position, name, source_path, source_checksum, world_from_scan, scanner_origin, "
@@ -190,6 +192,31 @@ Status ProjectStore::saveScan(const Scan& scan, const std::string& sourceChecksu
         }
         ctx.report(1);
         return {};
+    });
+}
+
+Status ProjectStore::updateScanRow(const Scan& scan, const std::string& sourceChecksum,
+                                   const Eigen::Isometry3d& worldFromScan) {
+    return atomically("scan_row", [&]() -> Status {
+        const std::string what = "scan '" + scan.name + "'";
+        Stmt q(*db_, "SELECT point_count, fields, grid_rows, grid_cols, cloud_origin FROM scans WHERE name = ?");
+        q.bind(1, scan.name);
+        auto row = q.step();
+        if (!row) return row.error();
+        if (!*row) return fail(ErrorCode::NotFound, "no " + what);
+        auto& cloud = const_cast<Cloud&>(scan.cloud); // fieldViews only reads here
+        const auto origin = detail::vecBlob(scan.cloud.origin);
+        const auto stored = q.blob(4);
+        if (q.i64(0) != std::int64_t(scan.cloud.size()) || q.text(1) != joinFields(fieldViews(cloud)) ||
+            q.i64(2) != scan.cloud.grid.rows || q.i64(3) != scan.cloud.grid.cols || stored.size() != origin.size() ||
+            std::memcmp(stored.data(), origin.data(), origin.size()) != 0)
+            return fail(ErrorCode::InvalidArgument, what + ": the stored points are not these");
+        const auto pose = detail::poseBlob(worldFromScan);
+        const auto scanner = detail::vecBlob(scan.scannerOrigin);
+        Stmt u(*db_, "UPDATE scans SET world_from_scan = ?, scanner_origin = ?, source_path = ?, source_checksum = ? "
+                     "WHERE name = ?");
+        u.bindBlob(1, pose.data(), pose.size()).bindBlob(2, scanner.data(), scanner.size());
+        return u.bind(3, scan.sourceFile.string()).bind(4, sourceChecksum).bind(5, scan.name).run();
     });
 }
 

@@ -11,6 +11,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <set>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace scantag::project {
 
@@ -175,6 +179,62 @@ Result<std::unique_ptr<ProjectStore>> ProjectStore::create(const fs::path& file)
     return open(file, Access::ReadWrite);
 }
 
+Status ProjectStore::writeNew(const fs::path& file, const ProjectContent& content, const TaskContext& ctx) {
+    const std::string subject = subjectFor(file);
+    const fs::path temp = file.string() + ".saving";
+    std::error_code ec;
+    auto removeTemp = [&] {
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(temp.string() + suffix, ec);
+    };
+    removeTemp();
+    {
+        auto db = Db::open(temp.string(), SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, subject);
+        if (!db) return db.error();
+        // No journal and no syncs while building: nobody sees this file until the rename.
+        const std::string setup = "PRAGMA page_size=65536; PRAGMA application_id=" + std::to_string(kApplicationId) +
+                                  "; PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF; PRAGMA foreign_keys=ON; "
+                                  "PRAGMA cache_size=-65536; BEGIN; " + detail::schemaSql() +
+                                  "PRAGMA user_version=" + std::to_string(kSchemaVersion) + "; COMMIT;";
+        if (auto st = db->exec(setup); !st) {
+            db->close();
+            removeTemp();
+            return Error{ErrorCode::IoError, subject + ": cannot create: " + st.error().message};
+        }
+        ProjectStore store(file, std::make_unique<Db>(std::move(*db)), kSchemaVersion, true);
+        Status st = store.saveAll(content, ctx);
+        // WAL from here on, for the incremental saves into the finished file (a header change).
+        if (st) st = store.db_->exec("PRAGMA journal_mode=WAL");
+        if (!st) {
+            store.db_->close();
+            removeTemp();
+            return st;
+        }
+    }
+    {
+        // Durable before it is visible: the data, then the rename, then the directory entry.
+        const int fd = ::open(temp.c_str(), O_RDONLY);
+        const bool synced = fd >= 0 && ::fsync(fd) == 0;
+        if (fd >= 0) ::close(fd);
+        if (!synced) {
+            removeTemp();
+            return Error{ErrorCode::IoError, subject + ": cannot sync the new file"};
+        }
+    }
+    // A stale WAL beside the target would be replayed into the new file.
+    for (const char* suffix : {"-wal", "-shm"}) fs::remove(file.string() + suffix, ec);
+    fs::rename(temp, file, ec);
+    if (ec) {
+        removeTemp();
+        return Error{ErrorCode::IoError, subject + ": cannot replace: " + ec.message()};
+    }
+    const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    if (const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY); fd >= 0) {
+        (void)::fsync(fd); // best effort: the file is complete either way
+        ::close(fd);
+    }
+    return {};
+}
+
 Result<std::unique_ptr<ProjectStore>> ProjectStore::open(const fs::path& file, Access access) {
     return openImpl(file, access, detail::builtinMigrations(), kSchemaVersion);
 }
@@ -315,7 +375,7 @@ Result<ProjectSummary> ProjectStore::summary() {
     return s;
 }
 
-Status ProjectStore::saveAll(const ProjectContent& c, const TaskContext& ctx) {
+Status ProjectStore::saveAll(const ProjectContent& c, const TaskContext& ctx, const SaveOptions& options) {
     auto tx = begin();
     if (!tx) return tx.error();
     {
@@ -325,28 +385,57 @@ Status ProjectStore::saveAll(const ProjectContent& c, const TaskContext& ctx) {
     }
     auto stored = scans();
     if (!stored) return stored.error();
+    {
+        // Scans are stored by name: a second scan of the same name would silently replace the first.
+        std::set<std::string> names;
+        for (const auto& s : c.scans) {
+            if (!s) return Error{ErrorCode::InvalidArgument, subjectFor(file_) + ": a null scan in the content"};
+            if (!names.insert(s->name).second)
+                return Error{ErrorCode::InvalidArgument, subjectFor(file_) + ": two scans are named '" + s->name +
+                                                             "'; scans in a project need distinct names"};
+        }
+    }
     for (const auto& info : *stored) {
         bool kept = false;
-        for (const auto& s : c.scans) kept = kept || s.name == info.name;
+        for (const auto& s : c.scans) kept = kept || s->name == info.name;
         if (!kept)
             if (auto st = removeScan(info.name); !st) return st;
     }
+    // Progress counts only the scans whose points are written.
+    std::vector<bool> full(c.scans.size(), true);
     std::uint64_t total = 0, done = 0;
-    for (const auto& s : c.scans) total += s.cloud.size();
+    for (std::size_t i = 0; i < c.scans.size(); ++i) {
+        const Scan& s = *c.scans[i];
+        const auto pose = c.poses.find(s.name);
+        const Eigen::Isometry3d& worldFromScan = pose == c.poses.end() ? s.worldFromScan : pose->second;
+        const auto sum = c.sourceChecksums.find(s.name);
+        const std::string checksum = sum == c.sourceChecksums.end() ? std::string() : sum->second;
+        if (options.pointsUnchanged.count(s.name)) {
+            auto st = updateScanRow(s, checksum, worldFromScan);
+            if (st) full[i] = false;
+            else if (st.error().code != ErrorCode::NotFound && st.error().code != ErrorCode::InvalidArgument) return st;
+        }
+        if (full[i]) total += s.cloud.size();
+    }
     const double tablesShare = 0.02;
-    for (const auto& s : c.scans) {
+    for (std::size_t i = 0; i < c.scans.size(); ++i) {
+        if (!full[i]) continue;
+        const Scan& s = *c.scans[i];
         const auto it = c.sourceChecksums.find(s.name);
+        const auto pose = c.poses.find(s.name);
         const double begin = tablesShare + (1 - tablesShare) * (total ? double(done) / double(total) : 0);
         done += s.cloud.size();
         const double end = tablesShare + (1 - tablesShare) * (total ? double(done) / double(total) : 1);
-        if (auto st = saveScan(s, it == c.sourceChecksums.end() ? std::string() : it->second, ctx.sub(begin, end)); !st)
+        if (auto st = saveScan(s, it == c.sourceChecksums.end() ? std::string() : it->second, ctx.sub(begin, end),
+                               pose == c.poses.end() ? nullptr : &pose->second);
+            !st)
             return st;
     }
     {
         // The content's order is the project's order, also for scans that were already stored.
         Stmt q(*db_, "UPDATE scans SET position = ? WHERE name = ?");
         for (std::size_t i = 0; i < c.scans.size(); ++i)
-            if (auto st = q.bind(1, i).bind(2, c.scans[i].name).run(); !st) return st;
+            if (auto st = q.bind(1, i).bind(2, c.scans[i]->name).run(); !st) return st;
     }
     if (auto st = replacePicks(c.picks); !st) return st;
     if (auto st = replaceTargets(c.targets); !st) return st;
@@ -387,7 +476,7 @@ Result<ProjectContent> ProjectStore::loadAll(const TaskContext& ctx) {
         done += i.pointCount;
         auto scan = loadScan(i.name, ctx.sub(begin, total ? double(done) / double(total) : 1));
         if (!scan) return scan.error();
-        c.scans.push_back(std::move(*scan));
+        c.scans.push_back(std::make_shared<const Scan>(std::move(*scan)));
         if (!i.sourceChecksum.empty()) c.sourceChecksums[i.name] = i.sourceChecksum;
     }
 #define SCANTAG_LOAD(field, call)                                                                                      \
@@ -411,10 +500,12 @@ Result<ProjectContent> ProjectStore::loadAll(const TaskContext& ctx) {
     return c;
 }
 
-Status saveProject(const fs::path& file, const ProjectContent& content, const TaskContext& ctx) {
-    auto store = ProjectStore::openOrCreate(file);
+Status saveProject(const fs::path& file, const ProjectContent& content, const TaskContext& ctx, const SaveOptions& options) {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) return ProjectStore::writeNew(file, content, ctx);
+    auto store = ProjectStore::open(file, Access::ReadWrite);
     if (!store) return store.error();
-    return (*store)->saveAll(content, ctx);
+    return (*store)->saveAll(content, ctx, options);
 }
 
 Result<ProjectContent> loadProject(const fs::path& file, const TaskContext& ctx) {

@@ -42,6 +42,11 @@ public:
     static Result<std::unique_ptr<ProjectStore>> open(const std::filesystem::path& file, Access access = Access::ReadWrite);
     // open() if the file exists, else create().
     static Result<std::unique_ptr<ProjectStore>> openOrCreate(const std::filesystem::path& file);
+    // Writes a complete new project to `file`, replacing a file there only once it is complete:
+    // built in "<file>.saving" without a journal (the rename gives the atomicity, so SQLite need
+    // not write every page twice), synced, switched to WAL, renamed into place. A cancel, failure
+    // or crash leaves `file` as it was (and at worst a stale ".saving" file, removed next time).
+    static Status writeNew(const std::filesystem::path& file, const ProjectContent& content, const TaskContext& ctx = {});
     // The read-only checks open() starts with; returns the file's schema version.
     static Result<int> validate(const std::filesystem::path& file);
 
@@ -72,7 +77,13 @@ public:
     Result<std::map<std::string, std::string>> metadata();
 
     // Replaces the scan of the same name (points and all); new scans go after the existing ones.
-    Status saveScan(const Scan& scan, const std::string& sourceChecksum, const TaskContext& ctx = {});
+    // `worldFromScan`, when given, is stored instead of scan.worldFromScan.
+    Status saveScan(const Scan& scan, const std::string& sourceChecksum, const TaskContext& ctx = {},
+                    const Eigen::Isometry3d* worldFromScan = nullptr);
+    // Rewrites the stored row of scan.name (pose, source, scanner origin) and keeps its points.
+    // NotFound if absent; InvalidArgument if the stored point count, fields or cloud origin differ
+    // from `scan` (then the points are not the same and saveScan is needed).
+    Status updateScanRow(const Scan& scan, const std::string& sourceChecksum, const Eigen::Isometry3d& worldFromScan);
     Status removeScan(const std::string& name);        // NotFound if absent
     Status setScanPose(const std::string& name, const Eigen::Isometry3d& worldFromScan);
     Result<std::vector<ScanInfo>> scans();              // in order, without points
@@ -106,7 +117,9 @@ public:
     Result<ProjectSummary> summary();
 
     // Whole-project save (one transaction: replaces every table and the scans) and load.
-    Status saveAll(const ProjectContent& content, const TaskContext& ctx = {});
+    // options.pointsUnchanged: scans whose points are kept (see SaveOptions); a cancel or failure
+    // rolls the whole save back.
+    Status saveAll(const ProjectContent& content, const TaskContext& ctx = {}, const SaveOptions& options = {});
     Result<ProjectContent> loadAll(const TaskContext& ctx = {});
 
     // Test hook for the migration mechanism: opens `file` for writing and migrates it to
@@ -132,8 +145,9 @@ private:
     bool inTransaction_ = false;
 };
 
-// Opens or creates `file` and saves `content` in one transaction.
-Status saveProject(const std::filesystem::path& file, const ProjectContent& content, const TaskContext& ctx = {});
+// Saves `content` into `file` in one transaction, or (no such file) writes it with writeNew.
+Status saveProject(const std::filesystem::path& file, const ProjectContent& content, const TaskContext& ctx = {},
+                   const SaveOptions& options = {});
 Result<ProjectContent> loadProject(const std::filesystem::path& file, const TaskContext& ctx = {});
 
 } // namespace scantag::project

@@ -10,7 +10,9 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -102,10 +104,15 @@ struct ProjectSummary {
 };
 
 // Everything a project holds, for whole-project saves (one transaction) and loads.
+// Scans are shared and immutable, so a session's 20 M-point scans go to a save (on a worker
+// thread) without a copy, and a loaded project's scans are handed to the session as they are.
 struct ProjectContent {
     std::map<std::string, std::string> metadata;
-    std::vector<Scan> scans;
+    std::vector<std::shared_ptr<const Scan>> scans;
     std::map<std::string, std::string> sourceChecksums; // by scan name
+    // By scan name: the pose to store instead of the scan's own worldFromScan (the GUI keeps
+    // solved poses beside its immutable scans). Empty after a load: the scans carry the poses.
+    std::map<std::string, Eigen::Isometry3d> poses;
     std::vector<registration::Pick> picks;
     std::vector<Target> targets;
     std::vector<RegistrationRecord> registrations;
@@ -116,6 +123,14 @@ struct ProjectContent {
     std::vector<ReviewDecision> reviewDecisions;
     std::map<std::string, std::string> parameterSets; // name -> ParameterSet::toJson()
     std::vector<UndoCheckpoint> undoCheckpoints;
+};
+
+// How saveAll treats scans the file already holds.
+struct SaveOptions {
+    // Names of scans whose points the file already holds exactly (the caller saved or loaded these
+    // very immutable scans to or from this file): only their row (pose, source, order) is
+    // rewritten. A name whose stored point count or fields differ is saved in full.
+    std::set<std::string> pointsUnchanged;
 };
 
 } // namespace scantag::project

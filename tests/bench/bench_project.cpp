@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
         for (const char* s : {"", "-wal", "-shm"}) fs::remove(proj.string() + s);
     };
     project::ProjectContent content;
-    content.scans.push_back(scan);
+    content.scans.push_back(std::make_shared<const Scan>(scan));
     double saveSCpu = 0;
     const double saveS = medianSeconds(runs, [&] {
         removeProject();

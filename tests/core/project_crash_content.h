@@ -14,10 +14,10 @@ inline ProjectContent crashContent(std::uint64_t g) {
                                         syntheticScan("right", kCrashScanPoints + 333, 2)};
     ProjectContent c;
     c.metadata["generation"] = std::to_string(g);
-    c.scans = base;
-    for (auto& s : c.scans) {
+    for (Scan s : base) {
         for (auto& p : s.cloud.positions) p.x() += float(g % 1000) * 0.25f;
         s.cloud.intensity[g % s.cloud.size()] = float(g);
+        c.scans.push_back(std::make_shared<const Scan>(std::move(s)));
     }
     c.sourceChecksums["left"] = "xxh64:" + std::to_string(g);
     c.elements = {{std::int64_t(g), "wall", "{\"generation\":" + std::to_string(g) + "}"}};

@@ -52,17 +52,18 @@ inline ProjectContent simulatedContent(std::uint64_t seed, double stepDeg) {
     sim::ScanOptions so;
     so.stepDeg = stepDeg;
     ProjectContent c;
-    c.scans = orThrow(sim::simulateScans(scene, so));
-    for (auto& s : c.scans) {
+    auto scans = orThrow(sim::simulateScans(scene, so));
+    for (auto& s : scans) {
         s.sourceFile = "/survey/" + s.name + ".ptx";
-        c.sourceChecksums[s.name] = "xxh64:00000000000000" + std::to_string(10 + (&s - c.scans.data()));
+        c.sourceChecksums[s.name] = "xxh64:00000000000000" + std::to_string(10 + (&s - scans.data()));
+        c.scans.push_back(std::make_shared<const Scan>(std::move(s)));
     }
     c.tags = orThrow(rfid::parseTagTable(sim::tagsCsv(scene), "tags.csv"));
     c.tags.front().firstSeenUs = 1765600000000000; // no CSV column: the project must keep them anyway
     c.tags.front().lastSeenUs = 1765600000123456;
     c.picks = orThrow(registration::parsePicksCsv(sim::picksCsv(scene, 0.002, seed), "picks.csv"));
     std::vector<std::string> names;
-    for (const auto& s : c.scans) names.push_back(s.name);
+    for (const auto& s : c.scans) names.push_back(s->name);
     const auto reg = orThrow(registration::registerFromPicks(names, c.picks));
     RegistrationRecord r{0, "picks, " + std::to_string(names.size()) + " scans", "pick-chain", reg.rmsM, {}, reg.targets};
     for (std::size_t i = 0; i < names.size(); ++i) r.poses.push_back({names[i], reg.worldFromScan[i], ""});
@@ -120,7 +121,7 @@ inline std::string contentDifference(const ProjectContent& a, const ProjectConte
     if (a.metadata != b.metadata) return "metadata";
     if (a.scans.size() != b.scans.size()) return "scan count";
     for (std::size_t i = 0; i < a.scans.size(); ++i)
-        if (auto d = scanDifference(a.scans[i], b.scans[i]); !d.empty()) return d;
+        if (auto d = scanDifference(*a.scans[i], *b.scans[i]); !d.empty()) return d;
     if (a.sourceChecksums != b.sourceChecksums) return "source checksums";
     if (a.picks.size() != b.picks.size()) return "pick count";
     for (std::size_t i = 0; i < a.picks.size(); ++i)

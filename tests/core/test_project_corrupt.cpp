@@ -1,6 +1,7 @@
 // Damaged, truncated and foreign files: every one gets a clear error naming the file (or, where the
 // damage hit bytes nothing reads, loads with every point intact), nothing crashes, and the file is
 // never modified.
+#include "project_test_asserts.h"
 #include "test_project_common.h"
 
 #include "core/project/SourceChecksum.h"
@@ -19,18 +20,7 @@ using namespace scantag::project::testing;
 
 namespace {
 
-template <typename T>
-::testing::AssertionResult isOk(const Result<T>& r) {
-    if (r) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << r.error().describe();
-}
-
 const fs::path kTmp = fs::path(SCANTAG_TEST_TMP) / "project-corrupt";
-
-std::string readAll(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 void writeAll(const fs::path& f, const std::string& bytes) {
     fs::create_directories(f.parent_path());
@@ -52,7 +42,7 @@ const Original& original() {
         for (const char* s : {"", "-wal", "-shm"}) fs::remove(o.file.string() + s);
         o.content = simulatedContent(4, 2.5);
         o.content.scans.resize(1);
-        o.content.scans.push_back(syntheticScan("synthetic", 20000, 9));
+        o.content.scans.push_back(std::make_shared<const Scan>(syntheticScan("synthetic", 20000, 9)));
         if (auto st = saveProject(o.file, o.content); !st) throw std::runtime_error(st.error().describe());
         o.bytes = readAll(o.file);
         return o;
@@ -74,7 +64,7 @@ Outcome openDamaged(const fs::path& file, const std::string& label) {
         const auto& o = original().content;
         EXPECT_EQ(c->scans.size(), o.scans.size()) << label;
         for (std::size_t i = 0; i < std::min(c->scans.size(), o.scans.size()); ++i)
-            EXPECT_EQ(cloudDifference(c->scans[i].cloud, o.scans[i].cloud), "") << label;
+            EXPECT_EQ(cloudDifference(c->scans[i]->cloud, o.scans[i]->cloud), "") << label;
         outcome = Outcome::LoadedIntact;
     } else {
         error = c.error().message;

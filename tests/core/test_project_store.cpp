@@ -1,5 +1,6 @@
 // ProjectStore: round trips of every table and of the points (bit-exact), the incremental API,
 // transactions, cancellation, migrations and the checksums it relies on.
+#include "project_test_asserts.h"
 #include "test_project_common.h"
 
 #include "core/project/PointCodec.h"
@@ -20,12 +21,6 @@ using namespace scantag::project::testing;
 
 namespace {
 
-template <typename T>
-::testing::AssertionResult isOk(const Result<T>& r) {
-    if (r) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << r.error().describe();
-}
-
 const fs::path kTmp = fs::path(SCANTAG_TEST_TMP) / "project";
 
 fs::path freshFile(const std::string& name) {
@@ -38,9 +33,9 @@ fs::path freshFile(const std::string& name) {
 const ProjectContent& simulated() {
     static const ProjectContent c = [] {
         auto c = simulatedContent(3, 1.0);
-        c.scans.push_back(syntheticScan("synthetic_all_fields", 3 * kChunkPoints / 2 + 17, 5));
-        Scan empty;
-        empty.name = "empty";
+        c.scans.push_back(std::make_shared<const Scan>(syntheticScan("synthetic_all_fields", 3 * kChunkPoints / 2 + 17, 5)));
+        auto empty = std::make_shared<Scan>();
+        empty->name = "empty";
         c.scans.push_back(empty);
         return c;
     }();
@@ -118,8 +113,8 @@ TEST(ProjectRoundTrip, EveryTableAndEveryPointBitExact) {
     const fs::path f = freshFile("roundtrip.stproj");
     const auto& c = simulated();
     ASSERT_GE(c.scans.size(), 4u);
-    ASSERT_TRUE(c.scans[0].cloud.isOrganised());
-    ASSERT_TRUE(c.scans[0].cloud.hasIntensity());
+    ASSERT_TRUE(c.scans[0]->cloud.isOrganised());
+    ASSERT_TRUE(c.scans[0]->cloud.hasIntensity());
     ASSERT_GT(c.tags.size(), 5u);
     ASSERT_TRUE(isOk(saveProject(f, c)));
     auto back = loadProject(f);
@@ -131,7 +126,7 @@ TEST(ProjectRoundTrip, EveryTableAndEveryPointBitExact) {
     const auto s = orThrow(store->summary());
     EXPECT_EQ(s.scans, c.scans.size());
     std::uint64_t points = 0;
-    for (const auto& sc : c.scans) points += sc.cloud.size();
+    for (const auto& sc : c.scans) points += sc->cloud.size();
     EXPECT_EQ(s.points, points);
     EXPECT_EQ(s.tags, c.tags.size());
     EXPECT_EQ(s.picks, c.picks.size());
@@ -141,7 +136,7 @@ TEST(ProjectRoundTrip, EveryTableAndEveryPointBitExact) {
     EXPECT_EQ(s.undoCheckpoints, 2u);
     EXPECT_GT(s.pointBytes, 0u);
     const auto infos = orThrow(store->scans());
-    EXPECT_EQ(infos[0].sourceChecksum, c.sourceChecksums.at(c.scans[0].name));
+    EXPECT_EQ(infos[0].sourceChecksum, c.sourceChecksums.at(c.scans[0]->name));
     EXPECT_EQ(infos[0].fields.front(), "xyz");
     EXPECT_EQ(infos[0].fields[1], "intensity");
     EXPECT_EQ(infos[0].fields.back(), "grid");
@@ -158,7 +153,7 @@ TEST(ProjectRoundTrip, SecondSaveReplacesEverythingAndKeepsScanOrder) {
     auto c = simulated();
     ASSERT_TRUE(isOk(saveProject(f, c)));
     std::swap(c.scans[0], c.scans[1]);
-    c.sourceChecksums.erase(c.scans[2].name);
+    c.sourceChecksums.erase(c.scans[2]->name);
     c.scans.erase(c.scans.begin() + 2);
     c.tags.pop_back();
     c.tags[0].label = "relabelled";
@@ -168,6 +163,54 @@ TEST(ProjectRoundTrip, SecondSaveReplacesEverythingAndKeepsScanOrder) {
     ASSERT_TRUE(isOk(saveProject(f, c)));
     auto back = orThrow(loadProject(f));
     EXPECT_EQ(contentDifference(c, back), "");
+}
+
+namespace {
+// The rowids of every stored point chunk: a chunk rewritten gets a new one.
+std::string chunkIds(const fs::path& file) {
+    sqlite3* db = nullptr;
+    std::string ids;
+    if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        sqlite3_stmt* q = nullptr;
+        sqlite3_prepare_v2(db, "SELECT id FROM scan_chunks ORDER BY id", -1, &q, nullptr);
+        while (sqlite3_step(q) == SQLITE_ROW) ids += std::to_string(sqlite3_column_int64(q, 0)) + ",";
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return ids;
+}
+} // namespace
+
+TEST(ProjectIncremental, UnchangedPointsAreNotRewrittenAndPoseOverridesAreStored) {
+    const fs::path f = freshFile("unchanged.stproj");
+    ProjectContent c;
+    c.scans = {std::make_shared<const Scan>(syntheticScan("a", 3000, 1)),
+               std::make_shared<const Scan>(syntheticScan("b", 4000, 2))};
+    ASSERT_TRUE(isOk(saveProject(f, c)));
+    const std::string before = chunkIds(f);
+    ASSERT_FALSE(before.empty());
+
+    // Same points, a new pose for b given beside the scan, the order swapped: rows only.
+    const Eigen::Isometry3d pose(Eigen::Translation3d(4, 5, 6) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+    c.poses["b"] = pose;
+    std::swap(c.scans[0], c.scans[1]);
+    SaveOptions keep;
+    keep.pointsUnchanged = {"a", "b"};
+    ASSERT_TRUE(isOk(saveProject(f, c, {}, keep)));
+    EXPECT_EQ(chunkIds(f), before);
+    auto back = orThrow(loadProject(f));
+    ASSERT_EQ(back.scans.size(), 2u);
+    EXPECT_EQ(back.scans[0]->name, "b");
+    Scan expectB = *c.scans[0];
+    expectB.worldFromScan = pose;
+    EXPECT_EQ(scanDifference(*back.scans[0], expectB), "");
+    EXPECT_EQ(scanDifference(*back.scans[1], *c.scans[1]), "");
+
+    // A caller wrong about "unchanged" (other point count) still gets its points saved.
+    c.scans[1] = std::make_shared<const Scan>(syntheticScan("a", 2500, 7));
+    ASSERT_TRUE(isOk(saveProject(f, c, {}, keep)));
+    back = orThrow(loadProject(f));
+    EXPECT_EQ(scanDifference(*back.scans[1], *c.scans[1]), "");
 }
 
 TEST(ProjectIncremental, ScansPosesTablesParametersUndo) {
@@ -233,7 +276,7 @@ TEST(ProjectTransactions, UncommittedWorkRollsBackAndCancelLeavesTheLastSave) {
     {
         auto store = orThrow(ProjectStore::open(f));
         auto tx = orThrow(store->begin());
-        ASSERT_TRUE(isOk(store->removeScan(c.scans[0].name)));
+        ASSERT_TRUE(isOk(store->removeScan(c.scans[0]->name)));
         ASSERT_TRUE(isOk(store->replaceTags({})));
         ASSERT_TRUE(isOk(store->setMetadata("name", "changed")));
         EXPECT_FALSE(store->begin()); // one at a time
@@ -242,7 +285,9 @@ TEST(ProjectTransactions, UncommittedWorkRollsBackAndCancelLeavesTheLastSave) {
 
     auto changed = c;
     changed.metadata["name"] = "cancelled save";
-    for (auto& p : changed.scans[0].cloud.positions) p.z() += 1;
+    auto moved = std::make_shared<Scan>(*changed.scans[0]);
+    for (auto& p : moved->cloud.positions) p.z() += 1;
+    changed.scans[0] = moved;
     std::stop_source stop;
     TaskContext ctx;
     ctx.stop = stop.get_token();

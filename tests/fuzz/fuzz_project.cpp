@@ -43,7 +43,7 @@ std::string buildTemplate(const fs::path& dir) {
         s.cloud.grid.rows = 60;
         s.cloud.grid.cols = 50;
         for (int i = 0; i < 3000; ++i) s.cloud.grid.cellToPoint.push_back(i);
-        c.scans.push_back(std::move(s));
+        c.scans.push_back(std::make_shared<const Scan>(std::move(s)));
     }
     rfid::TagRecord t;
     t.epc = "3034257bf400b7800004cb2f";
