@@ -22,10 +22,15 @@
 //
 // Markers (setMarkers): labelled points drawn over the clouds (never hidden by them), e.g. RFID
 // inventory items; one may be highlighted, and flyToMarker moves the camera to one.
+//
+// Structure (setStructureScene): the room's floor, ceiling and walls as translucent patches and
+// its openings as coloured frames (StructureLayer); one element may be highlighted.
 #include "core/geometry/Scan.h"
 #include "core/view/Colouring.h"
 #include "widgets/view/Marker.h"
 #include "widgets/view/PickResult.h"
+#include "widgets/view/TargetGlyph.h"
+#include "widgets/view/StructureScene.h"
 
 #include <QWidget>
 
@@ -81,6 +86,9 @@ public:
     // Index into markers(), or none.
     void setHighlightedMarker(std::optional<std::size_t> index);
     std::optional<std::size_t> highlightedMarker() const;
+    // Registration targets and proposals (TargetLayer), drawn over the clouds like the markers.
+    void setTargetGlyphs(std::vector<TargetGlyph> glyphs);
+    const std::vector<TargetGlyph>& targetGlyphs() const;
     void setMarkersVisible(bool on);
     bool markersVisible() const;
     // Nearest visible marker whose centre projects within radiusPx of widgetPixel (logical pixels).
@@ -95,6 +103,11 @@ public:
     // What the camera looks at and orbits, in world metres.
     Eigen::Vector3d cameraFocalPoint() const;
     double cameraDistance() const;
+
+    // The room structure (translucent patches, opening frames; StructureLayer) and the element to
+    // highlight (empty: none).
+    void setStructureScene(StructureScene scene);
+    void setHighlightedStructure(const QString& id);
 
     std::size_t pointCount() const;
     std::size_t drawnPointCount() const; // < pointCount() while the LOD subset is shown
