@@ -75,6 +75,13 @@ set(widgets_structure_sources
   panels/StructureViewLink.cpp panels/StructureViewLink.h
 )
 # --- end structure panel ---
+# --- project document (h-projgui) ---
+set(widgets_project_sources
+  shell/ProjectDocument.cpp shell/ProjectDocument.h
+  shell/ProjectRecovery.cpp shell/ProjectRecovery.h
+  shell/SessionPart.h
+)
+# --- end project document ---
 
 # --- parameter forms (lead) ---
 set(widgets_params_sources
@@ -84,7 +91,8 @@ set(widgets_params_sources
 # --- end parameter forms ---
 
 add_library(scantag_widgets STATIC ${widgets_view_sources} ${widgets_shell_sources} ${widgets_tags_sources}
-  ${widgets_registration_sources} ${widgets_params_sources} ${widgets_structure_sources})
+  ${widgets_registration_sources} ${widgets_params_sources} ${widgets_structure_sources}
+  ${widgets_project_sources})
 add_library(scantag::widgets ALIAS scantag_widgets)
 set_target_properties(scantag_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(scantag_widgets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 # windows without the executable's main().
 add_library(scantag_gui_app STATIC
   MainWindow.cpp MainWindow.h
+  ProjectActions.cpp ProjectActions.h
   SampleProject.cpp SampleProject.h
   StartupOptions.cpp StartupOptions.h
   ScreenshotTaker.cpp ScreenshotTaker.h)

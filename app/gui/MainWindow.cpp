@@ -1,5 +1,6 @@
 #include "app/gui/MainWindow.h"
 
+#include "app/gui/ProjectActions.h"
 #include "app/gui/SampleProject.h"
 #include "plugins/sdk/PluginHost.h"
 #include "widgets/panels/LogPanel.h"
@@ -12,9 +13,13 @@
 #include "widgets/panels/TagsPanel.h"
 #include "widgets/panels/WelcomePanel.h"
 #include "widgets/shell/MessageBar.h"
+#include "widgets/shell/PickCollection.h"
+#include "widgets/shell/ProjectDocument.h"
 #include "widgets/shell/RecentFiles.h"
 #include "widgets/shell/ScanCollection.h"
 #include "widgets/shell/ScanLoader.h"
+#include "widgets/shell/StructureCollection.h"
+#include "widgets/shell/TagCollection.h"
 #include "widgets/shell/SceneStatusLabel.h"
 #include "widgets/tasks/TaskRunner.h"
 #include "widgets/tasks/TaskStatusWidget.h"
@@ -95,6 +100,7 @@ MainWindow::MainWindow(QWidget* parent)
     wireSession();
     restoreWindowState();
     logPlugins();
+    project_->offerRecovery();
 }
 
 void MainWindow::logPlugins() {
@@ -190,6 +196,11 @@ void MainWindow::createMenus() {
     QAction* sample = file->addAction(tr("Open &sample project"), this, &MainWindow::openSampleProject);
     sample->setEnabled(!sampleDir_.isEmpty());
     recentMenu_ = file->addMenu(tr("&Recent files"));
+    project_ = new ProjectActions(this, file, runner_.get(), undoStack_, messageBar_, logPanel_, recent_);
+    project_->document()->addPart(scans_);
+    project_->document()->addPart(tagsPanel_->collection());
+    project_->document()->addPart(registrationPanel_->collection());
+    project_->document()->addPart(structurePanel_->collection());
     rebuildRecentMenu();
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -260,6 +271,8 @@ void MainWindow::wireSession() {
         stack_->setCurrentWidget(scans_->empty() ? static_cast<QWidget*>(welcome_) : view_);
     });
     connect(scansPanel_, &widgets::ScansPanel::removeRequested, scans_, &widgets::ScanCollection::remove);
+    // Scans come and go outside the undo stack (loads are tasks), so they mark the project modified.
+    connect(scans_, &widgets::ScanCollection::changed, project_->document(), &widgets::ProjectDocument::markModified);
     connect(scansPanel_, &widgets::ScansPanel::visibilityToggled, view_,
             [this](int row, bool visible) { view_->setScanVisible(std::size_t(row), visible); });
     connect(view_, &widgets::PointCloudView::colourModeChanged, this, [this](ColourMode mode) {
@@ -306,7 +319,8 @@ void MainWindow::wireSession() {
     });
 }
 
-void MainWindow::openPaths(const QStringList& paths) {
+void MainWindow::openPaths(const QStringList& all) {
+    const QStringList paths = project_->takeProjects(all);
     if (paths.isEmpty()) return;
     std::vector<std::filesystem::path> inputs;
     for (const QString& p : paths) inputs.emplace_back(p.toStdString());
@@ -394,6 +408,7 @@ void MainWindow::restoreWindowState() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!project_->confirmClose(event)) return;
     saveWindowState();
     runner_->cancelAll(); // a load in flight should not keep the window's owner waiting long
     QMainWindow::closeEvent(event);

@@ -34,6 +34,8 @@ class WelcomePanel;
 
 namespace scantag::app {
 
+class ProjectActions;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -53,6 +55,8 @@ public:
     widgets::ScansPanel* scansPanel() const { return scansPanel_; }
     widgets::RegistrationPanel* registrationPanel() const { return registrationPanel_; }
     widgets::ScanCollection* scanCollection() const { return scans_; }
+    // The project file: File menu entries, title, autosave and recovery (app/gui/ProjectActions.h).
+    ProjectActions* projectActions() const { return project_; }
     widgets::MessageBar* messageBar() const { return messageBar_; }
     widgets::WelcomePanel* welcomePanel() const { return welcome_; }
     QStackedWidget* centralStack() const { return stack_; }
@@ -86,6 +90,7 @@ private:
     QUndoStack* undoStack_ = nullptr;
     widgets::ScanCollection* scans_ = nullptr;
     widgets::RecentFiles* recent_ = nullptr;
+    ProjectActions* project_ = nullptr;
     widgets::PointCloudView* view_ = nullptr;
     widgets::WelcomePanel* welcome_ = nullptr;
     widgets::MessageBar* messageBar_ = nullptr;

@@ -13,6 +13,16 @@ if(SCANTAG_BUILD_GUI)
 endif()
 # --- end GUI shell tests ---
 
+# --- project file in the GUI (h-projgui); run under xvfb-run ---
+if(SCANTAG_BUILD_GUI)
+  scantag_add_test(NAME test_gui_projectfile LABEL gui
+    SOURCES test_gui_qtapp.cpp test_gui_projectfile.cpp RunProcess.cpp GuiTestFiles.h
+    LIBS scantag::gui_app scantag::plugins scantag::widgets scantag_resources Qt6::Test SQLite::SQLite3)
+  target_include_directories(test_gui_projectfile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(test_gui_projectfile scantag)
+endif()
+# --- end project file in the GUI ---
+
 # --- scantag-cli tags (h-rfid) ---
 scantag_add_test(NAME test_cli_tags LABEL core SOURCES test_cli_tags.cpp RunProcess.cpp LIBS scantag::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_tags scantag-cli)

@@ -16,4 +16,9 @@ struct ProcessResult {
 
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args);
 
+// Starts a program without waiting (stdout and stderr to `logFile`); returns its pid, or -1.
+int startProcess(const std::string& program, const std::vector<std::string>& args, const std::string& logFile);
+// Sends `signal` to a started process and reaps it; the result has no output.
+ProcessResult killAndReap(int pid, int signal);
+
 } // namespace scantag::testing

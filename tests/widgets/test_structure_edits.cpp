@@ -5,6 +5,7 @@
 #include "core/model/StructureJson.h"
 #include "widgets/shell/StructureCollection.h"
 #include "widgets/shell/StructureEdits.h"
+#include "HandMadeRoom.h"
 
 #include <gtest/gtest.h>
 
@@ -13,40 +14,6 @@ using namespace scantag::widgets;
 using structure::CellLabel;
 
 namespace {
-
-// A 4 m x 3 m room, 2.5 m high, floor at z = 0.1; wall W1 along y = 0 with a door O1 at 1.0..1.9 m.
-model::StructureSection room() {
-    model::StructureSection s;
-    s.floor.z = 0.1;
-    s.ceiling.z = 2.6;
-    s.polygon = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
-    const Eigen::Vector2d c[4] = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
-    for (int i = 0; i < 4; ++i) {
-        structure::Wall w;
-        w.id = "W" + std::to_string(i + 1);
-        w.start = c[i];
-        w.end = c[(i + 1) % 4];
-        const Eigen::Vector2d d = (w.end - w.start).normalized(), n(-d.y(), d.x());
-        w.plane = {n.x(), n.y(), 0, -n.dot(w.start)};
-        w.heightM = 2.5;
-        w.labels.cellM = 0.1;
-        w.labels.cols = int(std::ceil((w.end - w.start).norm() / 0.1 - 1e-9));
-        w.labels.rows = 25;
-        for (int r = 0; r < w.labels.rows; ++r)
-            for (int col = 0; col < w.labels.cols; ++col)
-                w.labels.cells.push_back(CellLabel((r * 7 + col * 3 + i) % 4));
-        s.walls.push_back(w);
-    }
-    structure::Opening o;
-    o.id = "O1";
-    o.wall = "W1";
-    o.kind = structure::OpeningKind::Door;
-    o.u0 = 1.0, o.u1 = 1.9, o.z0 = 0, o.z1 = 2.1;
-    o.seenU0 = o.u0, o.seenU1 = o.u1, o.seenZ0 = o.z0, o.seenZ1 = o.z1;
-    o.centre = {1.45, 0, 0.1 + 1.05};
-    s.openings.push_back(o);
-    return s;
-}
 
 StructureCorrection make(StructureCorrection::Kind k, std::string e, std::string other = {}) {
     StructureCorrection c;
@@ -61,7 +28,7 @@ std::string jsonOf(const model::StructureSection& s) { return model::detail::str
 } // namespace
 
 TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
-    const auto s0 = room();
+    const auto s0 = scantag::testing::handMadeRoom();
     auto split = make(StructureCorrection::Kind::SplitWall, "W1");
     split.splitAtM = 2.5;
     auto s = s0;
@@ -89,7 +56,7 @@ TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
 }
 
 TEST(StructureEdits, OpeningsBeyondTheCutMoveToTheSecondPiece) {
-    auto s = room();
+    auto s = scantag::testing::handMadeRoom();
     auto split = make(StructureCorrection::Kind::SplitWall, "W1");
     split.splitAtM = 0.5;
     ASSERT_TRUE(applyCorrection(s, split));
@@ -100,7 +67,7 @@ TEST(StructureEdits, OpeningsBeyondTheCutMoveToTheSecondPiece) {
 }
 
 TEST(StructureEdits, BadCorrectionsAreRefusedAndChangeNothing) {
-    const auto s0 = room();
+    const auto s0 = scantag::testing::handMadeRoom();
     auto s = s0;
     auto inDoor = make(StructureCorrection::Kind::SplitWall, "W1");
     inDoor.splitAtM = 1.5;
@@ -121,7 +88,7 @@ TEST(StructureEdits, BadCorrectionsAreRefusedAndChangeNothing) {
 }
 
 TEST(StructureEdits, DeletingAWallTakesItsOpeningsAndEditMovesTheCentre) {
-    auto s = room();
+    auto s = scantag::testing::handMadeRoom();
     auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
     edit.u0 = 2.0, edit.u1 = 3.0, edit.z0 = 0.9, edit.z1 = 2.0;
     ASSERT_TRUE(applyCorrection(s, edit));
@@ -137,7 +104,7 @@ TEST(StructureEdits, ProjectRecordsRoundTripAndReplayCorrections) {
     StructureCollection a;
     StructureState st;
     st.present = true;
-    st.detected = room();
+    st.detected = scantag::testing::handMadeRoom();
     st.source = "test";
     a.setState(st);
     auto split = make(StructureCorrection::Kind::SplitWall, "W3");

@@ -34,12 +34,47 @@ MessageBar::MessageBar(QWidget* parent)
 }
 
 void MessageBar::showProblems(const QString& headline, const QStringList& details) {
+    clearActions();
+    icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxWarning).pixmap(24, 24));
+    showLog_->show();
+    setContent(headline, details);
+    show();
+}
+
+void MessageBar::showOffer(const QString& headline, const QStringList& details, const QList<Action>& actions) {
+    clearActions();
+    icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxQuestion).pixmap(24, 24));
+    showLog_->hide();
+    setContent(headline, details);
+    auto* row = static_cast<QHBoxLayout*>(layout());
+    int at = row->indexOf(showLog_);
+    for (const auto& [text, run] : actions) {
+        auto* b = new QPushButton(text, this);
+        row->insertWidget(at++, b, 0, Qt::AlignTop);
+        connect(b, &QPushButton::clicked, this, [this, run] {
+            hide();
+            clearActions(); // deleted later: this slot runs inside the button's click
+            if (run) run();
+        });
+        actionButtons_ << b;
+    }
+    show();
+}
+
+void MessageBar::clearActions() {
+    for (QPushButton* b : actionButtons_) {
+        b->hide();
+        b->deleteLater();
+    }
+    actionButtons_.clear();
+}
+
+void MessageBar::setContent(const QString& headline, const QStringList& details) {
     constexpr int kShown = 4;
     QString html = QStringLiteral("<b>%1</b>").arg(headline.toHtmlEscaped());
     for (int i = 0; i < details.size() && i < kShown; ++i) html += QStringLiteral("<br>") + details[i].toHtmlEscaped();
     if (details.size() > kShown) html += QStringLiteral("<br>") + tr("...and %n more (see the Log panel)", nullptr, int(details.size() - kShown));
     label_->setText(html);
-    show();
 }
 
 QString MessageBar::text() const { return label_->text(); }

@@ -36,6 +36,26 @@ void ScanCollection::clear() {
     emit changed();
 }
 
+void ScanCollection::saveTo(project::ProjectContent& content) const {
+    content.scans.insert(content.scans.end(), scans_.begin(), scans_.end());
+}
+
+void ScanCollection::loadFrom(const project::ProjectContent& content) {
+    scans_.clear();
+    for (const auto& s : content.scans) {
+        if (!s) continue;
+        const auto pose = content.poses.find(s->name);
+        if (pose == content.poses.end()) {
+            scans_.push_back(s);
+            continue;
+        }
+        auto posed = std::make_shared<Scan>(*s);
+        posed->worldFromScan = pose->second;
+        scans_.push_back(std::move(posed));
+    }
+    emit changed();
+}
+
 void ScanCollection::setWorldFromScan(int index, const Eigen::Isometry3d& worldFromScan) {
     if (index < 0 || index >= count()) return;
     auto moved = std::make_shared<Scan>(*scans_[std::size_t(index)]);

@@ -1,8 +1,10 @@
 #pragma once
 // ScanCollection: the scans open in the session, shared immutably with the view, the panels and
 // worker tasks (workers take shared_ptr<const Scan> and return new objects, never edit these).
-// Emits changed() after every edit. GUI thread only.
+// Emits changed() after every change of the list, poseChanged() after a pose edit. It is the
+// project's SessionPart for scans and their poses (each scan carries its own). GUI thread only.
 #include "core/geometry/Scan.h"
+#include "widgets/shell/SessionPart.h"
 
 #include <QObject>
 
@@ -11,7 +13,7 @@
 
 namespace scantag::widgets {
 
-class ScanCollection : public QObject {
+class ScanCollection : public QObject, public SessionPart {
     Q_OBJECT
 public:
     using ScanPtr = std::shared_ptr<const scantag::Scan>;
@@ -33,6 +35,11 @@ public:
     void setWorldFromScan(int index, const Eigen::Isometry3d& worldFromScan);
     // Index of the scan with this name, or -1.
     int indexOf(const std::string& name) const;
+
+    // SessionPart: the scans, shared, not copied, each with its pose. A scan moved by
+    // setWorldFromScan is a new object, so the next save writes its points again.
+    void saveTo(project::ProjectContent& content) const override;
+    void loadFrom(const project::ProjectContent& content) override;
 
 signals:
     void changed();

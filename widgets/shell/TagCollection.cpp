@@ -42,4 +42,14 @@ const model::TagMatch* TagCollection::matchFor(const std::string& epc) const {
     return it == matchByEpc_.end() ? nullptr : &matches_[it->second];
 }
 
+void TagCollection::saveTo(project::ProjectContent& content) const { content.tags = tags_; }
+
+void TagCollection::loadFrom(const project::ProjectContent& content) {
+    matches_.clear();
+    matchByEpc_.clear();
+    matchesSet_ = false;
+    setTags(content.tags);
+    emit matchesChanged();
+}
+
 } // namespace scantag::widgets

@@ -7,8 +7,12 @@
 // Matches: until setMatches() is called no detection has run, and every status says so; after it, a
 // tag the list does not mention is unmatched. Matches are keyed by EPC, so editing a tag's EPC
 // makes its old match no longer apply.
+//
+// As the project's SessionPart it saves the records; matches are the structure stage's results and
+// are not stored with the tags (a loaded project has no matches until detection runs again).
 #include "core/model/TagMatch.h"
 #include "core/rfid/TagRecord.h"
+#include "widgets/shell/SessionPart.h"
 
 #include <QObject>
 
@@ -19,7 +23,7 @@
 
 namespace scantag::widgets {
 
-class TagCollection : public QObject {
+class TagCollection : public QObject, public SessionPart {
     Q_OBJECT
 public:
     explicit TagCollection(QObject* parent = nullptr) : QObject(parent) {}
@@ -40,6 +44,10 @@ public:
     void setMatches(std::vector<model::TagMatch> matches);
     // The verdict for a tag: empty if no detection has run or the list does not mention it.
     const model::TagMatch* matchFor(const std::string& epc) const;
+
+    // SessionPart: the tag table.
+    void saveTo(project::ProjectContent& content) const override;
+    void loadFrom(const project::ProjectContent& content) override;
 
 signals:
     void tagChanged(int row);
