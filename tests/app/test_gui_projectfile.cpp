@@ -420,6 +420,8 @@ TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedSt
     EXPECT_EQ(buttons[0]->text(), "Recover");
     EXPECT_EQ(buttons[1]->text(), "Discard");
     grab(win, "recovery-offer");
+    // An offer is a question, not a problem: it must not wear the error colour.
+    const QColor offerTone = win.messageBar()->palette().color(QPalette::Window);
     QSignalSpy opened(doc(win), &w::ProjectDocument::opened);
     buttons[0]->click();
     ASSERT_TRUE(waitIdle(win));
@@ -431,6 +433,8 @@ TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedSt
     EXPECT_TRUE(doc(win)->isModified());
     EXPECT_TRUE(win.windowTitle().startsWith("crash[*]"));
     EXPECT_FALSE(QFileInfo::exists(recoveryDir + "/" + markers.front())); // the crashed session's files are gone
+    win.messageBar()->showProblems(QStringLiteral("a problem"), {});
+    EXPECT_NE(win.messageBar()->palette().color(QPalette::Window), offerTone);
     win.projectActions()->setAsker([](const QString&) { return QMessageBox::Discard; });
     qunsetenv("SCANTAG_RECOVERY_DIR");
     qunsetenv("SCANTAG_AUTOSAVE_MS");

@@ -11,10 +11,7 @@ MessageBar::MessageBar(QWidget* parent)
     : QWidget(parent), icon_(new QLabel(this)), label_(new QLabel(this)), showLog_(new QPushButton(tr("Show log"), this)),
       close_(new QPushButton(this)) {
     setAutoFillBackground(true);
-    QPalette pal = palette();
-    pal.setColor(QPalette::Window, QColor(0xfc, 0xe4, 0xe0));
-    pal.setColor(QPalette::WindowText, QColor(0x5a, 0x10, 0x08));
-    setPalette(pal);
+    setTone(true);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(8, 4, 8, 4);
     icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxWarning).pixmap(24, 24));
@@ -33,8 +30,17 @@ MessageBar::MessageBar(QWidget* parent)
     hide();
 }
 
+// A problem is red; a question (showOffer) is blue, so an offer does not read as an error.
+void MessageBar::setTone(bool problem) {
+    QPalette pal = palette();
+    pal.setColor(QPalette::Window, problem ? QColor(0xfc, 0xe4, 0xe0) : QColor(0xe3, 0xee, 0xfa));
+    pal.setColor(QPalette::WindowText, problem ? QColor(0x5a, 0x10, 0x08) : QColor(0x0c, 0x2a, 0x4a));
+    setPalette(pal);
+}
+
 void MessageBar::showProblems(const QString& headline, const QStringList& details) {
     clearActions();
+    setTone(true);
     icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxWarning).pixmap(24, 24));
     showLog_->show();
     setContent(headline, details);
@@ -43,6 +49,7 @@ void MessageBar::showProblems(const QString& headline, const QStringList& detail
 
 void MessageBar::showOffer(const QString& headline, const QStringList& details, const QList<Action>& actions) {
     clearActions();
+    setTone(false);
     icon_->setPixmap(style()->standardIcon(QStyle::SP_MessageBoxQuestion).pixmap(24, 24));
     showLog_->hide();
     setContent(headline, details);

@@ -33,6 +33,7 @@ signals:
 
 private:
     void setContent(const QString& headline, const QStringList& details);
+    void setTone(bool problem);
     void clearActions();
     QList<QPushButton*> actionButtons_;
     QLabel* icon_;
