@@ -39,10 +39,26 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
                      StructureResult& out) {
     out.columns.clear();
     const double zLo = out.floor.z + 0.1, zHi = out.ceiling.z - 0.1;
+    // One column can leave several holes in the top view (a scanner's line of sight splitting its
+    // shadow), so overlapping island boxes are one candidate; otherwise it is found twice.
+    std::vector<Eigen::AlignedBox2d> boxes;
     for (const TopViewIsland& isl : islands) {
         if (isl.outline.size() < 4) continue;
-        Eigen::AlignedBox2d box;
-        for (const auto& q : isl.outline) box.extend(q);
+        Eigen::AlignedBox2d b;
+        for (const auto& q : isl.outline) b.extend(q);
+        boxes.push_back(b);
+    }
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
+            for (std::size_t j = i + 1; j < boxes.size() && !merged; ++j)
+                if (!boxes[i].intersection(boxes[j]).isEmpty()) {
+                    boxes[i].extend(boxes[j]);
+                    boxes.erase(boxes.begin() + std::ptrdiff_t(j));
+                    merged = true;
+                }
+    }
+    for (Eigen::AlignedBox2d box : boxes) {
         const Eigen::Vector2d ext = box.sizes();
         if (ext.maxCoeff() > p.columnMaxSizeM + 0.1 || ext.maxCoeff() < p.columnMinSizeM) continue;
         box.min() -= Eigen::Vector2d(0.05, 0.05);

@@ -7,6 +7,7 @@
 #include "core/structure/Stages.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace scantag::structure {
 namespace {
@@ -77,7 +78,10 @@ const ColumnRoom& columnRoom() {
 
 TEST(StructureColumns, CylinderAndSquareFoundWithCentreSizeAndKind) {
     const ColumnRoom& r = columnRoom();
-    ASSERT_EQ(r.result.columns.size(), r.truth.size());
+    std::ostringstream found;
+    for (const Column& c : r.result.columns)
+        found << c.id << ' ' << toString(c.kind) << " at " << c.centre.transpose() << " size " << c.sizeM << " rms " << c.rmsM << "; ";
+    ASSERT_EQ(r.result.columns.size(), r.truth.size()) << found.str();
     for (const ColumnTruth& t : r.truth) {
         const Column* best = nullptr;
         for (const Column& c : r.result.columns)
