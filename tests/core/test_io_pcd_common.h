@@ -75,8 +75,9 @@ inline std::string lzfLiterals(const std::string& raw) {
     return out;
 }
 
+// `compress` defaults to literal runs only; tests of back-references pass a real compressor.
 inline std::string pcdCompressed(const std::vector<SynthField>& fields, const std::vector<std::vector<double>>& values, std::size_t width,
-                                 std::size_t height) {
+                                 std::size_t height, std::string (*compress)(const std::string&) = lzfLiterals) {
     // PCL's planar layout: all values of field 0, then of field 1, ...
     std::string raw;
     std::size_t first = 0;
@@ -85,7 +86,7 @@ inline std::string pcdCompressed(const std::vector<SynthField>& fields, const st
             for (int c = 0; c < f.count; ++c) appendValue(raw, f.type, f.size, point[first + std::size_t(c)]);
         first += std::size_t(f.count);
     }
-    const std::string packed = lzfLiterals(raw);
+    const std::string packed = compress(raw);
     std::string out = pcdHeader(fields, width, height, "binary_compressed");
     const std::uint32_t sizes[2] = {std::uint32_t(packed.size()), std::uint32_t(raw.size())};
     out.append(reinterpret_cast<const char*>(sizes), 8);

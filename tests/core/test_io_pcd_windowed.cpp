@@ -55,21 +55,9 @@ std::string lzfCompress(const std::string& in) {
     return out;
 }
 
-// Same file layout as pcdCompressed, but with the compressor above.
 std::string pcdCompressedLzf(const std::vector<SynthField>& fields, const std::vector<std::vector<double>>& values, std::size_t width,
                              std::size_t height) {
-    std::string raw;
-    std::size_t first = 0;
-    for (const auto& f : fields) {
-        for (const auto& point : values)
-            for (int c = 0; c < f.count; ++c) appendValue(raw, f.type, f.size, point[first + std::size_t(c)]);
-        first += std::size_t(f.count);
-    }
-    const std::string packed = lzfCompress(raw);
-    std::string out = pcdHeader(fields, width, height, "binary_compressed");
-    const std::uint32_t sizes[2] = {std::uint32_t(packed.size()), std::uint32_t(raw.size())};
-    out.append(reinterpret_cast<const char*>(sizes), 8);
-    return out + packed;
+    return pcdCompressed(fields, values, width, height, lzfCompress);
 }
 
 // A 1-byte field first, so every later plane starts at an odd offset and its values straddle the
