@@ -145,6 +145,7 @@ StructureSection structureFromJson(const json& j, const std::string& who, std::v
         w.heightM = num(e, "height_m");
         w.plane = vecN<4>(e, "plane");
         if (e.contains("rms_m")) w.rmsM = num(e, "rms_m");
+        if (e.contains("points") && e["points"].is_number_unsigned()) w.points = e["points"].get<std::size_t>();
         w.tag = str(e, "tag", false);
         if (e.contains("tagged_length_m")) w.taggedLengthM = num(e, "tagged_length_m");
         if (const std::string l = str(e, "labels", false); !l.empty()) s.labelImages[w.id] = l;

@@ -105,6 +105,8 @@ TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     w.plane = {0, 1, 0, 0};
     w.heightM = 2.7;
     w.tag = "303400000000000000000001";
+    w.points = 18499;
+    w.rmsM = 0.0021;
     s.walls.push_back(w);
     s.labelImages["W1"] = "structure/W1.png";
     Opening o;
@@ -135,6 +137,8 @@ TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     EXPECT_EQ(r.ceiling.tag, s.ceiling.tag);
     ASSERT_EQ(r.walls.size(), 1u);
     EXPECT_EQ(r.walls[0].tag, w.tag);
+    EXPECT_EQ(r.walls[0].points, 18499u); // was dropped on reading, so a project lost it
+    EXPECT_DOUBLE_EQ(r.walls[0].rmsM, 0.0021);
     EXPECT_EQ(r.labelImages.at("W1"), "structure/W1.png");
     ASSERT_EQ(r.openings.size(), 1u);
     EXPECT_EQ(r.openings[0].kind, OpeningKind::Window);
