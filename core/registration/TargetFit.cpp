@@ -68,6 +68,11 @@ Result<TargetFit> fitSphereTarget(const Cloud& cloud, const Eigen::Vector3d& cli
         return refuse(subject, "too few points on the sphere (" + std::to_string(ref.inliers) + ", need " +
                                    std::to_string(o.minPoints) + ")");
     if (ref.rmsM > o.maxRmsM) return refuse(subject, "fit RMS " + mm(ref.rmsM) + " exceeds " + mm(o.maxRmsM));
+    // A patch of flat wall can pass the checks above with a sphere tangent to it (a cap a few
+    // centimetres wide stays within the noise band), but a real sphere's visible cap is curved:
+    // its points stand well off their best plane.
+    if (const double planeRms = detail::planeRmsOfShell(pts, ref.centre, o.radiusM, o.tukeyM); planeRms < 0.1 * o.radiusM)
+        return refuse(subject, "the points near the click are planar (" + mm(planeRms) + " RMS from a plane), not a sphere");
     // The scanner sees the front cap, so the centre lies beyond the surface points it fitted.
     if ((ref.centre - scannerOrigin).norm() - ref.meanRangeM < 0.25 * o.radiusM)
         return refuse(subject, "the fitted centre is on the scanner's side of the surface (not a sphere facing the scanner)");

@@ -69,6 +69,21 @@ TEST(SphereSnap, RefusesClearlyWrongFitsWithTheReason) {
         EXPECT_FALSE(wall.ok()) << "a plane was taken for a sphere at " << wall->centre.transpose();
     }
 
+    // A flat wall patch 3 m away (3 mm range noise, 2 mm spacing): a sphere tangent to it can fit
+    // inside the noise band (seen in the L sample room), but it is a plane, so it is refused.
+    Cloud flat;
+    {
+        std::mt19937_64 frng(5);
+        std::normal_distribution<double> fnoise(0, 0.003);
+        for (int a = -60; a <= 60; ++a)
+            for (int b = -60; b <= 60; ++b)
+                flat.positions.push_back(Eigen::Vector3f(float(3.0 + fnoise(frng)), float(a * 0.002), float(b * 0.002)));
+    }
+    auto plane = fitSphereTarget(flat, Eigen::Vector3d(3, 0.01, 0), Eigen::Vector3d::Zero(), {}, "T7 in scan_00");
+    ASSERT_FALSE(plane.ok()) << "a plane was taken for a sphere at " << plane->centre.transpose();
+    EXPECT_EQ(plane.error().code, ErrorCode::Degenerate);
+    EXPECT_NE(plane.error().message.find("planar"), std::string::npos) << plane.error().message;
+
     // A concave bowl (the scanner looks into a hemisphere of the target radius): the only sphere
     // that fits has its centre on the scanner's side.
     Cloud bowl;

@@ -4,7 +4,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace scantag::registration::detail {
 
@@ -60,6 +62,24 @@ SphereRefinement refineSphere(const std::vector<Eigen::Vector3d>& pts, Eigen::Ve
         out.meanRangeM = range / double(out.inliers);
     }
     return out;
+}
+
+double planeRmsOfShell(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& centre, double r, double tukeyM) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    std::size_t n = 0;
+    for (const auto& p : pts) {
+        if (std::abs((p - centre).norm() - r) >= tukeyM) continue;
+        const Eigen::Vector3d q = p - centre; // centred for conditioning
+        sum += q;
+        outer += q * q.transpose();
+        ++n;
+    }
+    if (n < 3) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d mean = sum / double(n);
+    const Eigen::Matrix3d cov = outer / double(n) - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    return std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
 }
 
 } // namespace scantag::registration::detail

@@ -22,4 +22,8 @@ struct SphereRefinement {
 SphereRefinement refineSphere(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d centre, double r, double tukeyM,
                               int maxIterations, const Eigen::Vector3d& viewpoint);
 
+// RMS distance from their best-fitting plane of the points within tukeyM of the sphere's shell
+// (infinity with fewer than 3): small when the "sphere" is a flat patch it touches.
+double planeRmsOfShell(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& centre, double r, double tukeyM);
+
 } // namespace scantag::registration::detail
