@@ -40,8 +40,11 @@ double smallestHeight(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 // Proposals from thin triangles, and proposals rotating more than kMaxRotationChangeRad away from
 // `expected` (the current relative pose), are refused: with few targets such a proposal can
 // "explain" three points with a wildly wrong pose and still collect inliers by coincidence.
-std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, const Eigen::Isometry3d& expected,
-                                            double inlierM) {
+// `expected` can itself be wrong by far more than the guard (a swapped pair can throw the first
+// chained pose of a scan off by metres), which would refuse every right proposal; so when nothing
+// passes the guard, the proposals are tried again without it.
+std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, const Eigen::Isometry3d& expected, double inlierM,
+                                            bool guardRotation = true) {
     const std::size_t n = pairs.size();
     if (n < 3) return std::nullopt;
     const std::size_t total = n * (n - 1) * (n - 2) / 6;
@@ -59,7 +62,7 @@ std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, cons
                 auto fit = solveRigid({pa.from, pb.from, pc.from}, {pa.to, pb.to, pc.to}, "leave-one-out");
                 if (!fit || fit->rmsM > inlierM) continue;
                 const Eigen::Matrix3d change = expected.linear().transpose() * fit->toFromFrom.linear();
-                if (rotationAngle(change) > kMaxRotationChangeRad) continue;
+                if (guardRotation && rotationAngle(change) > kMaxRotationChangeRad) continue;
                 std::vector<std::size_t> inliers;
                 double cost = 0;
                 for (std::size_t i = 0; i < n; ++i) {
@@ -72,7 +75,7 @@ std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, cons
                     bestInliers = std::move(inliers);
                 }
             }
-    if (bestCount < 3) return std::nullopt;
+    if (bestCount < 3) return guardRotation ? robustPose(pairs, expected, inlierM, false) : std::nullopt;
     std::vector<Eigen::Vector3d> from, to;
     for (std::size_t i : bestInliers) { from.push_back(pairs[i].from); to.push_back(pairs[i].to); }
     auto fit = solveRigid(from, to, "leave-one-out");
