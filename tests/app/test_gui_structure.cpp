@@ -45,13 +45,13 @@ const fs::path kTmp = fs::path(SCANTAG_TEST_TMP) / "gui-structure";
 const fs::path kRoom = kTmp / "room";    // scantag-sim's output, with ground_truth.json
 const fs::path kProject = kTmp / "run"; // scantag-cli run --detect's model.json and label images
 
-// The bundled sample's L-shaped room is not closed by the wall detector yet, so the test makes the
-// rectangular room the CLI's structure test uses (fixed seed).
+// The bundled sample's room (same simulator arguments as cmake/SampleProject.cmake): L-shaped, so
+// some walls have no opening, which the click test needs.
 void makeRoom() {
     using scantag::testing::runProcess;
     const std::string bin = SCANTAG_BIN_DIR;
     fs::remove_all(kTmp);
-    auto sim = runProcess(bin + "/scantag-sim", {"--out", kRoom.string(), "--seed", "1", "--scans", "3", "--step-deg", "0.25", "--quiet"});
+    auto sim = runProcess(bin + "/scantag-sim", {"--out", kRoom.string(), "--seed", "2012", "--layout", "L", "--scans", "3", "--step-deg", "0.2", "--formats", "ply", "--quiet"});
     ASSERT_EQ(sim.exitCode, 0) << sim.err;
     auto run = runProcess(bin + "/scantag-cli", {"run", (kRoom / "scan_00.ply").string(), (kRoom / "scan_01.ply").string(),
                                                  (kRoom / "scan_02.ply").string(), "--picks", (kRoom / "picks.csv").string(),
@@ -65,6 +65,13 @@ nlohmann::json groundTruth() {
 }
 
 std::string jsonOf(const scantag::model::StructureSection& s) { return scantag::model::detail::structureToJson(s).dump(); }
+
+// The project stores the label cells themselves, not the PNG paths beside some model.json, so a
+// structure read back from a project compares equal without them.
+std::string jsonWithoutImagePaths(scantag::model::StructureSection s) {
+    s.labelImages.clear();
+    return jsonOf(s);
+}
 
 // Screenshots for the report: the window as the screen shows it (a widget grab misses VTK's pixels).
 void saveScreenshot(MainWindow& win, const std::string& name) {
@@ -329,8 +336,9 @@ TEST_F(GuiStructure, SessionPartRoundTripThroughAProjectFile) {
     copy.loadFrom(*loaded);
     ASSERT_TRUE(copy.hasStructure());
     EXPECT_EQ(copy.corrections(), structure()->corrections());
-    EXPECT_EQ(jsonOf(copy.state().detected), jsonOf(structure()->state().detected));
-    EXPECT_EQ(jsonOf(copy.current()), jsonOf(structure()->current()));
+    EXPECT_TRUE(copy.state().detected.labelImages.empty());
+    EXPECT_EQ(jsonOf(copy.state().detected), jsonWithoutImagePaths(structure()->state().detected));
+    EXPECT_EQ(jsonOf(copy.current()), jsonWithoutImagePaths(structure()->current()));
     ASSERT_EQ(copy.current().walls.size(), structure()->current().walls.size());
     for (std::size_t i = 0; i < copy.current().walls.size(); ++i)
         EXPECT_EQ(copy.current().walls[i].labels.cells, structure()->current().walls[i].labels.cells) << i;
