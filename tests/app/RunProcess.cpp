@@ -18,6 +18,16 @@ std::string slurp(const std::string& path) {
     ss << in.rdbuf();
     return ss.str();
 }
+
+// In the forked child: becomes `program`, or exits 127 as a shell would.
+[[noreturn]] void execOrExit(const std::string& program, const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(program.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(program.c_str(), argv.data());
+    _exit(127);
+}
 } // namespace
 
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args) {
@@ -30,12 +40,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     if (pid == 0) {
         dup2(outFd, 1);
         dup2(errFd, 2);
-        std::vector<char*> argv;
-        argv.push_back(const_cast<char*>(program.c_str()));
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(program.c_str(), argv.data());
-        _exit(127);
+        execOrExit(program, args);
     }
     int status = 0;
     waitpid(pid, &status, 0);
@@ -62,12 +67,7 @@ int startProcess(const std::string& program, const std::vector<std::string>& arg
             dup2(fd, 1);
             dup2(fd, 2);
         }
-        std::vector<char*> argv;
-        argv.push_back(const_cast<char*>(program.c_str()));
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(program.c_str(), argv.data());
-        _exit(127);
+        execOrExit(program, args);
     }
     return pid;
 }
