@@ -139,7 +139,15 @@ Result<RegistrationResult> registerScans(const std::vector<Scan>& scans, const s
     auto first = solveOnce(scans, obs, o, ctx.sub(0.1, 0.4));
     if (!first) return first.error();
     Solve solve = std::move(first).value();
-    auto loo = leaveOneOut(obs, solve.poses, o.qa);
+    const Reposer repose = [&](const std::vector<Observation>& kept) {
+        std::vector<std::optional<Eigen::Isometry3d>> poses;
+        auto again = solveOnce(scans, kept, o, TaskContext{ctx.stop, {}, {}}); // quiet: a QA re-solve
+        if (!again) return poses;
+        for (std::size_t i = 0; i < scans.size(); ++i)
+            poses.push_back(again->greedy[i] ? std::optional(again->poses[i]) : std::nullopt);
+        return poses;
+    };
+    auto loo = leaveOneOut(obs, solve.poses, o.qa, repose);
     if (o.excludeFlagged) {
         bool any = false;
         for (std::size_t i = 0; i < obs.size(); ++i)

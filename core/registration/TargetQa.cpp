@@ -76,8 +76,20 @@ std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, cons
                 }
             }
     if (bestCount < 3) return guardRotation ? robustPose(pairs, expected, inlierM, false) : std::nullopt;
+    // The fallback's pairs hold a target once per other scan that sees it, all with the same `from`;
+    // solveRigid refuses coincident points, so inliers of one target are merged (mean `to`).
+    std::map<std::string, std::pair<std::size_t, Eigen::Vector3d>> merged; // target -> (pair, summed to)
+    std::map<std::string, int> count;
+    for (std::size_t i : bestInliers) {
+        auto& m = merged.try_emplace(*pairs[i].target, i, Eigen::Vector3d::Zero()).first->second;
+        m.second += pairs[i].to;
+        ++count[*pairs[i].target];
+    }
     std::vector<Eigen::Vector3d> from, to;
-    for (std::size_t i : bestInliers) { from.push_back(pairs[i].from); to.push_back(pairs[i].to); }
+    for (const auto& [target, m] : merged) {
+        from.push_back(pairs[m.first].from);
+        to.push_back(m.second / count[target]);
+    }
     auto fit = solveRigid(from, to, "leave-one-out");
     if (!fit) return std::nullopt;
     return fit->toFromFrom;
@@ -91,7 +103,7 @@ std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, cons
 // scan, a wrong one with none. Fallback (no such scan, e.g. sparse networks): one robust re-solve
 // against the other scans' observations placed in world by the current poses.
 std::vector<std::optional<double>> looRound(const std::vector<Observation>& obs, const std::vector<bool>& active,
-                                            const std::vector<Eigen::Isometry3d>& poses, double inlierM) {
+                                            const std::vector<std::optional<Eigen::Isometry3d>>& poses, double inlierM) {
     std::vector<std::optional<double>> out(obs.size());
     const std::size_t nScans = poses.size();
     std::vector<std::map<std::string, std::size_t>> byScan(nScans);
@@ -112,8 +124,10 @@ std::vector<std::optional<double>> looRound(const std::vector<Observation>& obs,
                 if (auto j = byScan[o].find(target); j != byScan[o].end())
                     pairs.push_back({obs[i].local, obs[j->second].local, &target});
             }
-            const Eigen::Isometry3d expected = poses[o].inverse() * poses[s];
-            const auto pose = robustPose(pairs, expected, inlierM);
+            // Without both poses there is no expectation to guard the rotation with.
+            const bool known = poses[o] && poses[s];
+            const Eigen::Isometry3d expected = known ? poses[o]->inverse() * *poses[s] : Eigen::Isometry3d::Identity();
+            const auto pose = robustPose(pairs, expected, inlierM, known);
             if (!pose) continue;
             const double d = (*pose * obs[left].local - obs[there->second].local).norm();
             if (!best || d < *best) best = d;
@@ -122,14 +136,14 @@ std::vector<std::optional<double>> looRound(const std::vector<Observation>& obs,
             std::vector<Pair> pairs;
             std::vector<Eigen::Vector3d> refs; // the held-out target as the other scans place it
             for (std::size_t i = 0; i < obs.size(); ++i) {
-                if (!active[i] || obs[i].scan == s) continue;
-                const Eigen::Vector3d world = poses[obs[i].scan] * obs[i].local;
+                if (!active[i] || obs[i].scan == s || !poses[obs[i].scan]) continue;
+                const Eigen::Vector3d world = *poses[obs[i].scan] * obs[i].local;
                 if (obs[i].target == t) { refs.push_back(world); continue; }
                 if (auto j = byScan[s].find(obs[i].target); j != byScan[s].end())
                     pairs.push_back({obs[j->second].local, world, &obs[i].target});
             }
             if (refs.empty()) continue;
-            const auto pose = robustPose(pairs, poses[s], inlierM);
+            const auto pose = robustPose(pairs, poses[s].value_or(Eigen::Isometry3d::Identity()), inlierM, poses[s].has_value());
             if (!pose) continue;
             for (const auto& r : refs) {
                 const double d = (*pose * obs[left].local - r).norm();
@@ -143,13 +157,15 @@ std::vector<std::optional<double>> looRound(const std::vector<Observation>& obs,
 
 } // namespace
 
-std::vector<LooResult> leaveOneOut(const std::vector<Observation>& obs, const std::vector<Eigen::Isometry3d>& poses,
-                                   const QaOptions& o) {
+std::vector<LooResult> leaveOneOut(const std::vector<Observation>& obs, const std::vector<Eigen::Isometry3d>& initial,
+                                   const QaOptions& o, const Reposer& repose) {
     std::vector<LooResult> res(obs.size());
     std::vector<bool> active(obs.size());
-    for (std::size_t i = 0; i < obs.size(); ++i) active[i] = !obs[i].excluded && obs[i].scan < poses.size();
+    for (std::size_t i = 0; i < obs.size(); ++i) active[i] = !obs[i].excluded && obs[i].scan < initial.size();
+    std::vector<std::optional<Eigen::Isometry3d>> poses(initial.begin(), initial.end());
     for (std::size_t round = 0; round < obs.size(); ++round) {
         const auto loo = looRound(obs, active, poses, o.maxFlagM);
+
         std::vector<double> values;
         std::size_t worst = obs.size();
         for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -166,6 +182,11 @@ std::vector<LooResult> leaveOneOut(const std::vector<Observation>& obs, const st
         res[worst].flagged = true;
         res[worst].looM = w;
         active[worst] = false;
+        if (repose) {
+            std::vector<Observation> kept = obs;
+            for (std::size_t i = 0; i < kept.size(); ++i) kept[i].excluded = !active[i];
+            if (auto again = repose(kept); again.size() == poses.size()) poses = std::move(again);
+        }
     }
     return res;
 }

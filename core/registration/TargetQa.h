@@ -7,7 +7,12 @@
 // the correct observations' values. Without such a scan, a robust solve against the other scans'
 // observations placed by the current poses is used instead.
 // Flagging is iterative: the worst observation above the threshold is flagged and left out of the
-// following rounds, until none exceeds it (so a swapped pair is found one after the other).
+// following rounds, until none exceeds it (so a swapped pair is found one after the other). The
+// poses the fallback places observations with were solved with the flagged observations in, so a
+// swapped pair can have thrown a scan off by metres; when a Reposer is given, the poses are solved
+// again without the flagged observations after each flag, and scans it cannot place stop serving as
+// references (otherwise a correct observation of a target shared only with the thrown scan is
+// flagged in its place).
 // Threshold: max(minFlagM, factor * median) or above maxFlagM regardless. Flags never exclude by
 // themselves; the caller decides. Reentrant.
 #include "core/params/ParameterSet.h"
@@ -15,6 +20,7 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -33,8 +39,13 @@ struct LooResult {
 
 // One entry per observation, same order. Excluded observations get no LOO value and are never flagged.
 // worldFromScan: the current poses (e.g. adjusted), used to place other scans' observations.
+// Poses of every scan from the observations not marked excluded; nullopt for a scan it cannot place.
+// An empty vector means the solve failed, and the previous poses are kept.
+using Reposer = std::function<std::vector<std::optional<Eigen::Isometry3d>>(const std::vector<Observation>&)>;
+
 std::vector<LooResult> leaveOneOut(const std::vector<Observation>& observations,
-                                   const std::vector<Eigen::Isometry3d>& worldFromScan, const QaOptions& options);
+                                   const std::vector<Eigen::Isometry3d>& worldFromScan, const QaOptions& options,
+                                   const Reposer& repose = {});
 
 ParameterSet qaParameters();
 QaOptions qaOptionsFrom(const ParameterSet& params);

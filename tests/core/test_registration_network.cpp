@@ -262,3 +262,56 @@ TEST(TargetQa, AFourTargetScanKeepsSmallValuesAndFlagsOnlyItsWrongLabel) {
     ASSERT_TRUE(qa[wrong].looM.has_value());
     EXPECT_GT(*qa[wrong].looM, 0.1);
 }
+
+// The L sample room's layout, where the GUI found this bug: scan 0 sees T1-T4, scans 1 and 2 see
+// T1-T5, and scan 2 has T1 and T2 swapped. T5 is shared by scans 1 and 2 only, so its leave-one-out
+// value in scan 1 comes from the fallback, placed through scan 2's pose, which the swap had thrown
+// about 3 m and 180 degrees off. Two bugs made the good T5 of scan 1 the one flagged: the fallback
+// kept the poses solved with the swapped pair in, and its refit refused the duplicated local points
+// of a target seen by two other scans. Only the swapped pair may be flagged, and excluding the
+// flags must give back the true poses.
+TEST(TargetQa, ASwapDoesNotGetAGoodTargetSharedOnlyWithTheThrownScanFlagged) {
+    const std::vector<std::pair<std::string, Eigen::Vector3d>> targets = {
+        {"T1", {0.0825, 1.481, 0.849}}, {"T2", {5.088, 6.810, 1.227}}, {"T3", {1.291, 0.0825, 2.124}},
+        {"T4", {6.761, 0.0825, 0.982}}, {"T5", {7.010, 3.410, 0.884}}};
+    std::vector<Eigen::Isometry3d> truth(3, Eigen::Isometry3d::Identity());
+    truth[1] = Eigen::Translation3d(3.1, 2.2, 0.02) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+    truth[2] = Eigen::Translation3d(5.0, 4.1, -0.01) * Eigen::AngleAxisd(1.9, Eigen::Vector3d::UnitZ());
+    std::vector<Scan> scans(3);
+    std::vector<Pick> picks;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0, 0.0005);
+    for (std::size_t k = 0; k < 3; ++k) {
+        scans[k].name = "scan_0" + std::to_string(k);
+        scans[k].worldFromScan = truth[k];
+        for (std::size_t t = 0; t < targets.size(); ++t) {
+            if (k == 0 && t == 4) continue;
+            const std::size_t seen = k == 2 && t < 2 ? 1 - t : t; // the swap
+            const Eigen::Vector3d local = truth[k].inverse() * targets[seen].second;
+            picks.push_back({targets[t].first, scans[k].name, local + Eigen::Vector3d(noise(rng), noise(rng), noise(rng))});
+        }
+    }
+    RegistrationOptions o;
+    o.snap = false;
+    auto r = registerScans(scans, picks, o);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    std::set<std::string> flagged;
+    for (const auto& row : r->residuals) {
+        if (row.flagged) flagged.insert(row.target + "@" + scans[row.scan].name);
+        if (row.target == "T5" && row.scan == 1) {
+            ASSERT_TRUE(row.looM.has_value()) << "T5 in scan_01 got no leave-one-out value";
+            EXPECT_LT(*row.looM, 0.004);
+        }
+    }
+    EXPECT_EQ(flagged, (std::set<std::string>{"T1@scan_02", "T2@scan_02"}));
+    o.excludeFlagged = true;
+    auto again = registerScans(scans, picks, o);
+    ASSERT_TRUE(again.ok()) << again.error().describe();
+    for (std::size_t k = 1; k < 3; ++k) {
+        ASSERT_TRUE(again->scans[k].registered) << again->scans[k].reason;
+        const Eigen::Isometry3d& p = again->scans[k].worldFromScan;
+        EXPECT_LT((p.translation() - truth[k].translation()).norm(), 0.002) << scans[k].name;
+        EXPECT_LT(Eigen::AngleAxisd(p.linear().transpose() * truth[k].linear()).angle() * 180 / std::numbers::pi, 0.05)
+            << scans[k].name;
+    }
+}

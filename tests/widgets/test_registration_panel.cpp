@@ -258,11 +258,9 @@ TEST(RegistrationPanel, PickSnapSolveUndoRedoOnTheSampleRoom) {
 }
 
 TEST(RegistrationPanel, SwappedTargetsAreFlaggedAndExcludedOnRequest) {
-    // Known failure, issue 4. The swap is now flagged (leave-one-out retries without its rotation
-    // guard when the current pose is itself wrong), but after excluding T1/T2 of scan_02 the
-    // re-solve leaves scan_02 turned 180 degrees at a low RMS: it keeps only T3, T4 and T5, and T5
-    // is seen by scan_01 alone. Not yet understood; the CLI test of a swapped pair passes.
-    GTEST_SKIP() << "known failure (issue 4): scan_02 re-solves 180 degrees off after the exclusions";
+    // Exclude Flagged once left scan_02 unregistered here (T5 of scan_01 flagged in place of the
+    // swap, see TargetQa.ASwapDoesNotGetAGoodTargetSharedOnlyWithTheThrownScanFlagged), and the
+    // scan kept the wrong pose of the first solve.
     const Room& r = sampleRoom();
     Session s(r);
     RegistrationPanel& panel = *s.panel;
@@ -289,7 +287,8 @@ TEST(RegistrationPanel, SwappedTargetsAreFlaggedAndExcludedOnRequest) {
     for (const auto& sc : solve.result.scans) why << sc.name << (sc.registered ? " registered; " : " NOT registered: " + sc.reason + "; ");
     for (const auto& x : solve.result.residuals)
         why << x.target << "@" << solve.scanOrder[x.scan] << " d=" << x.dM.norm() * 1000 << " loo=" << (x.looM ? *x.looM * 1000 : -1.0) << "; ";
-    EXPECT_TRUE(flagged.contains("T1@scan_02") || flagged.contains("T2@scan_02")) << flagged.join(",").toStdString() << " " << why.str();
+    flagged.sort();
+    EXPECT_EQ(flagged, QStringList({"T1@scan_02", "T2@scan_02"})) << why.str();
     EXPECT_FALSE(panel.warnings().isEmpty());
     const int beforeExclusions = s.stack.index();
     ASSERT_TRUE(panel.excludeFlagged());
