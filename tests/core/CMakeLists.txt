@@ -44,7 +44,7 @@ target_compile_definitions(test_core_rfid PRIVATE
   SCANTAG_RFID_ORACLE_DIR="${CMAKE_BINARY_DIR}/oracles/node-epc")
 
 scantag_add_test(NAME test_core_io_pcd_ascii LABEL core
-  SOURCES test_io_pcd.cpp test_io_pcd_synthetic.cpp test_io_pcd_windowed.cpp test_io_ascii.cpp test_io_pcd_ascii_robustness.cpp test_io_pcd_ascii_oracle.cpp
+  SOURCES test_io_pcd.cpp test_io_pcd_synthetic.cpp test_io_pcd_windowed.cpp test_io_ascii.cpp test_io_ascii_numbers.cpp test_io_pcd_ascii_robustness.cpp test_io_pcd_ascii_oracle.cpp
   LIBS scantag::core)
 target_compile_definitions(test_core_io_pcd_ascii PRIVATE
   SCANTAG_PCD_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/open3d_summary.py")

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 namespace scantag::io {
@@ -55,23 +56,17 @@ public:
         cloud_ = &cloud;
 
         const char* begin = bytes_.data() + L_.dataOffset;
-        const char* end = bytes_.data() + bytes_.size();
-        for (const char* b = begin; b < end;) {
-            const char* cut = b + std::min(kBlockBytes, std::size_t(end - b));
-            if (cut < end) {
-                const void* nl = std::memchr(cut, '\n', std::size_t(end - cut));
-                cut = nl ? static_cast<const char*>(nl) + 1 : end;
-            }
-            blocks_.push_back({b, cut});
-            b = cut;
-        }
+        end_ = bytes_.data() + bytes_.size();
+        cut_ = begin;
         // Each point line holds `columns` numbers and a gap between each: at least 2*columns bytes
-        // with its '\n', so this bounds the points of any text of that size. Reserving only
-        // claims address space; pages become resident as the points arrive.
-        const std::size_t bound = (std::size_t(end - begin) + blocks_.size()) / (2 * std::size_t(L_.columns)) + 1;
+        // with its '\n' (the last line of each block may lack it: one byte per block more), so
+        // this bounds the points of any text of that size. Reserving only claims address space;
+        // pages become resident as the points arrive.
+        const std::size_t bytes = std::size_t(end_ - begin);
+        const std::size_t bound = (bytes + bytes / kBlockBytes + 2) / (2 * std::size_t(L_.columns)) + 1;
         cloud.reserve(bound, L_.has(CI), L_.hasRgb(), L_.hasNormals());
 
-        const bool two = blocks_.size() >= 2 && std::thread::hardware_concurrency() >= 2;
+        const bool two = bytes > kBlockBytes && std::thread::hardware_concurrency() >= 2;
         if (two) {
             std::thread worker([this] { work(); });
             work();
@@ -112,16 +107,34 @@ private:
         const char* end;
     };
 
+    // The next block and its index, cut at the first line end 1 MiB on. Blocks are cut as the
+    // threads ask for them, never all up front: a cut touches the file there, and where the page
+    // cache holds large folios (ext4 on Linux 6) one touch maps a whole folio of up to 2 MiB, so
+    // cutting every block first made the whole file resident before parsing began.
+    bool takeBlock(Block& blk, std::size_t& index) {
+        std::lock_guard lock(cutMutex_);
+        if (cut_ >= end_) return false;
+        const char* cut = cut_ + std::min(kBlockBytes, std::size_t(end_ - cut_));
+        if (cut < end_) {
+            const void* nl = std::memchr(cut, '\n', std::size_t(end_ - cut));
+            cut = nl ? static_cast<const char*>(nl) + 1 : end_;
+        }
+        blk = {cut_, cut};
+        cut_ = cut;
+        index = blocksCut_++;
+        return true;
+    }
+
     // Both threads run this: take the next block, parse it, wait for its turn, append it.
     void work() {
         Staging st;
-        for (;;) {
-            const std::size_t b = nextBlock_.fetch_add(1);
-            if (b >= blocks_.size()) return;
-            if (!cancelled_.load()) parse(blocks_[b], st);
+        Block blk{};
+        std::size_t b = 0;
+        while (takeBlock(blk, b)) {
+            if (!cancelled_.load()) parse(blk, st);
             for (std::size_t t = turn_.load(std::memory_order_acquire); t != b; t = turn_.load(std::memory_order_acquire))
                 turn_.wait(t, std::memory_order_acquire);
-            if (!cancelled_.load()) append(blocks_[b], st);
+            if (!cancelled_.load()) append(blk, st);
             turn_.store(b + 1, std::memory_order_release);
             turn_.notify_all();
         }
@@ -241,8 +254,11 @@ private:
     const AsciiLayout& L_;
     Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
     Cloud* cloud_ = nullptr;
-    std::vector<Block> blocks_;
-    std::atomic<std::size_t> nextBlock_{0}, turn_{0};
+    std::mutex cutMutex_;
+    const char* cut_ = nullptr; // start of the next block to cut (cutMutex_)
+    const char* end_ = nullptr;
+    std::size_t blocksCut_ = 0; // (cutMutex_)
+    std::atomic<std::size_t> turn_{0};
     std::atomic<bool> cancelled_{false};
     // Totals, written by append() only.
     std::size_t linesBefore_ = 0, bad_ = 0, lines_ = 0, nonFinite_ = 0;
