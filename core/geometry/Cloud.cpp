@@ -3,49 +3,20 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 namespace scantag {
 
 std::size_t GridLayout::validCount() const {
     return std::size_t(std::count_if(cellToPoint.begin(), cellToPoint.end(), [](std::int32_t i) { return i >= 0; }));
 }
 
-namespace {
-
-// Large attribute arrays are first touched while a reader fills them, and first-touch page faults
-// dominate load times in our VMs (docs/benchmarks.md); 2 MiB pages take 512 times fewer faults.
-// Only whole huge pages inside the untouched capacity are advised; a hint, never a requirement.
-template <typename T>
-void adviseHugePages(const std::vector<T>& v) {
-#if defined(__linux__)
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    const std::size_t bytes = v.capacity() * sizeof(T);
-    if (bytes < 4 * kHuge) return;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(kHuge - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-    (void)v;
-#endif
-}
-
-} // namespace
-
+// No transparent-huge-page advice here: it once halved first-touch costs, but with this VM's THP
+// defrag mode ("madvise") a fault in an advised range compacts memory synchronously, and once
+// memory is fragmented that made PCD loads 1.3-2.3x slower (docs/benchmarks.md, import run 4).
 void Cloud::reserve(std::size_t n, bool withIntensity, bool withRgb, bool withNormals) {
-    const bool fresh = positions.capacity() < n;
     positions.reserve(n);
     if (withIntensity) intensity.reserve(n);
     if (withRgb) rgb.reserve(n);
     if (withNormals) normals.reserve(n);
-    if (fresh && positions.empty()) {
-        adviseHugePages(positions);
-        if (withIntensity) adviseHugePages(intensity);
-        if (withRgb) adviseHugePages(rgb);
-        if (withNormals) adviseHugePages(normals);
-    }
 }
 
 Eigen::AlignedBox3d Cloud::bounds() const {

@@ -1,7 +1,9 @@
 #pragma once
 // Private to core/io: a forward-only cursor over text held in memory, for the ASCII readers.
-// Numbers go through std::from_chars, so parsing never depends on the C or C++ locale.
+// Numbers go through parseDecimal / std::from_chars, so parsing never depends on the C or C++ locale.
 // The cursor counts lines (1-based) so errors can say where they happened.
+#include "core/io/ParseDecimal.h"
+
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -70,7 +72,7 @@ public:
         if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
         if (tok.empty()) return false;
         const char* end = tok.data() + tok.size();
-        auto [p, ec] = std::from_chars(tok.data(), end, out);
+        auto [p, ec] = parseDecimal(tok.data(), end, out);
         return ec == std::errc() && p == end;
     }
     static bool toInt64(std::string_view tok, std::int64_t& out) {

@@ -1,7 +1,7 @@
 // The ASCII reader's number fast path against std::from_chars: on every input both must accept the
 // same characters and give the same double, bit for bit (the fast path only takes decimals it can
 // round exactly; anything else is handed to from_chars).
-#include "core/io/ascii/AsciiLine.h"
+#include "core/io/ParseDecimal.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 namespace {
 
-using scantag::io::ascii::parseDecimal;
+using scantag::io::detail::parseDecimal;
 
 void expectSame(const std::string& s) {
     const char* b = s.data();

@@ -5,6 +5,7 @@
 #include "core/io/PcdIO.h"
 
 #include "core/io/IoSupport.h"
+#include "core/io/TextScanner.h"
 #include "core/io/pcd/Lzf.h"
 #include "core/io/pcd/PcdHeader.h"
 
@@ -502,12 +503,7 @@ private:
         return {};
     }
 
-    static bool number(std::string_view tok, double& out) {
-        if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
-        if (tok.empty()) return false;
-        auto [q, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), out);
-        return ec == std::errc() && q == tok.data() + tok.size();
-    }
+    static bool number(std::string_view tok, double& out) { return TextScanner::toDouble(tok, out); }
 
     // PCL >= 1.8 writes a float rgb field as its uint32 bits in decimal (opaque colours are NaN
     // floats); older writers printed the float. A token without '.', exponent or "nan" is the bits.
