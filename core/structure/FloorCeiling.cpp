@@ -48,6 +48,7 @@ HorizontalPlane fitHorizontal(const Cloud& c, double z0, double band) {
     }
     h.normal = n;
     h.z = centroid.z();
+    h.centroidXY = centroid.head<2>();
     return h;
 }
 

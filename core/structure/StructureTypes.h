@@ -15,10 +15,18 @@ namespace scantag::structure {
 
 struct HorizontalPlane {
     double z = 0;          // height at the centroid of the fitted points
+    Eigen::Vector2d centroidXY = Eigen::Vector2d::Zero(); // where z was taken
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // least-squares normal, pointing up
     double rmsM = 0;       // RMS distance of the fitted points
     std::size_t points = 0;
     std::string tag;       // EPC of the matched floor/ceiling tag, empty if none
+
+    // Height of q above the fitted plane (negative below it). Scans from an unlevelled rig tilt the
+    // floor and ceiling by a degree or more, 17 cm over a 10 m room (PCL's room_scan1), which a
+    // band about the flat height z would cut through.
+    double heightAbove(const Eigen::Vector3d& q) const {
+        return normal.dot(q - Eigen::Vector3d(centroidXY.x(), centroidXY.y(), z));
+    }
 };
 
 // One cell per cellM x cellM square of the wall's room-facing plane: u along the wall from its

@@ -139,11 +139,15 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
     for (std::size_t at = 0; at < std::size(attempts); ++at) {
         const Attempt& a = attempts[at];
         cell = a.cell;
-        const double zTop = out.ceiling.z - 0.04, zBand = out.ceiling.z - a.bandM;
+        // The band follows the fitted ceiling plane, which need not be level.
+        auto inBand = [&](const Eigen::Vector3d& q) {
+            const double below = -out.ceiling.heightAbove(q);
+            return below >= 0.04 && below <= a.bandM && limit.contains(q.head<2>());
+        };
         Eigen::AlignedBox2d bounds;
         for (const auto& pf : c.positions) {
             const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-            if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+            if (!inBand(q)) continue;
             bounds.extend(q.head<2>());
         }
         if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
@@ -158,7 +162,7 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
         cv::Mat count(rows, cols, CV_16U, cv::Scalar(0));
         for (const auto& pf : c.positions) {
             const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-            if (q.z() < zBand || q.z() > zTop || !limit.contains(q.head<2>())) continue;
+            if (!inBand(q)) continue;
             auto& v = count.at<std::uint16_t>(int((q.y() - o.y()) / cell), int((q.x() - o.x()) / cell));
             if (v < 65535) ++v;
         }

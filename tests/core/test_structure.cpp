@@ -208,6 +208,29 @@ TEST(Structure, NoCeilingOrNoWallsIsAClearError) {
     EXPECT_NE(b.error().message.find("walls"), std::string::npos) << b.error().message;
 }
 
+// A rig that is not levelled (PCL's room_scan1 has a floor 1.0 and a ceiling 0.7 degrees off):
+// the whole room, scans and all, tilted 1.5 degrees. The ceiling then runs 8 cm above and below
+// its mean height across the L room, and with the top-view band taken about that flat height the
+// detection failed outright.
+TEST(Structure, AnUnlevelledRigStillGivesEveryWall) {
+    const auto& r = room(RoomLayout::LShaped, 2);
+    const Eigen::Isometry3d tilt(Eigen::AngleAxisd(1.5 * M_PI / 180, Eigen::Vector3d(0.6, 0.8, 0)));
+    std::vector<Scan> scans = r.scans;
+    for (auto& s : scans) s.worldFromScan = tilt * s.worldFromScan;
+    auto res = detectStructure(scans, StructureParams{}, {});
+    ASSERT_TRUE(res) << res.error().describe();
+    EXPECT_NEAR(std::acos(res->ceiling.normal.z()) * 180 / M_PI, 1.5, 0.2);
+    ASSERT_EQ(res->walls.size(), r.scene.walls.size());
+    for (const auto& tw : r.scene.walls) {
+        // In plan a wall moves by up to its height x sin(1.5 deg), 7 cm at the ceiling; the fit
+        // averages over the height.
+        const Wall* w = testing::matchWall(*res, tw);
+        ASSERT_NE(w, nullptr) << tw.id;
+        EXPECT_LT((w->start - tw.start).norm(), 0.08) << tw.id;
+        EXPECT_LT((w->end - tw.end).norm(), 0.08) << tw.id;
+    }
+}
+
 TEST(Structure, UnmatchedTagsAreReportedNotForced) {
     const auto& r = room(RoomLayout::Rectangular, 1);
     std::vector<rfid::TagRecord> tags = r.tags;
