@@ -8,6 +8,7 @@
 
 #include "core/structure/Parallel.h"
 
+#include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -204,10 +205,12 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
 }
 
 Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, double sigma, int threads,
-                                                     const TaskContext& ctx) {
+                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals) {
     const std::size_t n = cloud.size();
     std::vector<std::uint8_t> keep(n, 1);
+    if (normals) normals->clear();
     if (k <= 0 || n <= std::size_t(k) + 1) return keep;
+    if (normals) normals->assign(n, Eigen::Vector3f::UnitZ());
     using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, std::uint32_t>;
     CloudAdaptor adaptor{cloud.positions};
     Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
@@ -223,6 +226,20 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
             double sum = 0;
             for (std::size_t j = 1; j < got; ++j) sum += std::sqrt(double(d2[j])); // j = 0 is the point itself
             meanDist[i] = got > 1 ? float(sum / double(got - 1)) : 0.f;
+            if (normals && got >= 3) {
+                Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+                for (std::size_t j = 0; j < got; ++j) mean += cloud.positions[idx[j]];
+                mean /= float(got);
+                Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+                for (std::size_t j = 0; j < got; ++j) {
+                    const Eigen::Vector3f d = cloud.positions[idx[j]] - mean;
+                    cov += d * d.transpose();
+                }
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es;
+                es.computeDirect(cov);
+                Eigen::Vector3f nrm = es.eigenvectors().col(0);
+                (*normals)[i] = nrm.z() < 0 ? Eigen::Vector3f(-nrm) : nrm;
+            }
         }
     });
     if (stop) return cancelled();
@@ -238,13 +255,16 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
 
 void compact(MergedCloud& m, const std::vector<std::uint8_t>& keep) {
     std::size_t w = 0;
+    const bool normals = m.cloud.normals.size() == m.cloud.positions.size();
     for (std::size_t i = 0; i < m.cloud.positions.size(); ++i) {
         if (!keep[i]) continue;
         m.cloud.positions[w] = m.cloud.positions[i];
+        if (normals) m.cloud.normals[w] = m.cloud.normals[i];
         m.scanMask[w] = m.scanMask[i];
         ++w;
     }
     m.cloud.positions.resize(w);
+    if (normals) m.cloud.normals.resize(w);
     m.scanMask.resize(w);
 }
 

@@ -28,11 +28,14 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
 
 // Keep mask (1 = keep): a point is an outlier when the mean distance to its k nearest neighbours
 // exceeds the cloud's mean of that distance by sigma standard deviations (as PCL's filter).
-// k = 0 keeps every point.
+// k = 0 keeps every point. With `normals`, each point's normal (the least-variance direction of
+// the same k neighbours and itself, z >= 0) comes out of the same searches; it stays empty when
+// k = 0.
 Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, double sigma, int threads,
-                                                     const TaskContext& ctx);
+                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals = nullptr);
 
-// Keeps the points whose mask entry is non-zero, in order (cloud and scan mask together).
+// Keeps the points whose mask entry is non-zero, in order (positions, normals when present, and the
+// scan mask together).
 void compact(MergedCloud& merged, const std::vector<std::uint8_t>& keep);
 
 } // namespace scantag::structure

@@ -18,6 +18,7 @@ namespace scantag::structure::detail {
 namespace {
 
 constexpr int kMaxImageSide = 6000;
+constexpr double kSteepNormalZ = 0.5; // |n.z| below this: a surface steeper than 60 degrees
 
 struct Line2 {
     Eigen::Vector2d n; // unit normal
@@ -139,15 +140,19 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
     for (std::size_t at = 0; at < std::size(attempts); ++at) {
         const Attempt& a = attempts[at];
         cell = a.cell;
-        // The band follows the fitted ceiling plane, which need not be level.
-        auto inBand = [&](const Eigen::Vector3d& q) {
+        // The band follows the fitted ceiling plane, which need not be level, and keeps only
+        // points on steep surfaces when normals are known: a real ceiling is not flat to the
+        // centimetre (PCL's room_scan1 sags into the band over metres), and would fill it.
+        const bool normals = c.normals.size() == c.positions.size();
+        auto inBand = [&](std::size_t i, const Eigen::Vector3d& q) {
             const double below = -out.ceiling.heightAbove(q);
-            return below >= 0.04 && below <= a.bandM && limit.contains(q.head<2>());
+            return below >= 0.04 && below <= a.bandM && limit.contains(q.head<2>()) &&
+                   (!normals || std::abs(c.normals[i].z()) < kSteepNormalZ);
         };
         Eigen::AlignedBox2d bounds;
-        for (const auto& pf : c.positions) {
-            const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-            if (!inBand(q)) continue;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const Eigen::Vector3d q = c.pointD(i);
+            if (!inBand(i, q)) continue;
             bounds.extend(q.head<2>());
         }
         if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
@@ -160,9 +165,9 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
             continue;
         }
         cv::Mat count(rows, cols, CV_16U, cv::Scalar(0));
-        for (const auto& pf : c.positions) {
-            const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-            if (!inBand(q)) continue;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const Eigen::Vector3d q = c.pointD(i);
+            if (!inBand(i, q)) continue;
             auto& v = count.at<std::uint16_t>(int((q.y() - o.y()) / cell), int((q.x() - o.x()) / cell));
             if (v < 65535) ++v;
         }
