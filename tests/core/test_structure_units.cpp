@@ -90,6 +90,30 @@ TEST(StatisticalOutliers, DropsIsolatedPointsKeepsThePlane) {
     EXPECT_GT(kept, 9900u);
 }
 
+// The normals the top view filters on: up on a floor, horizontal on a wall (here the plane x = 0.3,
+// its normal along x), from the same neighbour searches as the outlier decision.
+TEST(StatisticalOutliers, NormalsOfAFloorAndAWall) {
+    Cloud c;
+    for (int i = 0; i < 60; ++i)
+        for (int j = 0; j < 60; ++j) c.positions.emplace_back(i * 0.02f, j * 0.02f, 0.f);
+    const std::size_t floorPoints = c.size();
+    for (int j = 0; j < 60; ++j)
+        for (int k = 0; k < 60; ++k) c.positions.emplace_back(0.3f, j * 0.02f, 0.5f + k * 0.02f);
+    std::vector<Eigen::Vector3f> normals;
+    auto keep = statisticalInliers(c, 8, 3.0, 2, {}, &normals);
+    ASSERT_TRUE(keep);
+    ASSERT_EQ(normals.size(), c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        if (i < floorPoints) EXPECT_GT(normals[i].z(), 0.99f) << i;
+        else EXPECT_GT(std::abs(normals[i].x()), 0.99f) << i;
+        if (HasFailure()) return;
+    }
+    // Off, it gives none.
+    auto off = statisticalInliers(c, 0, 3.0, 2, {}, &normals);
+    ASSERT_TRUE(off);
+    EXPECT_TRUE(normals.empty());
+}
+
 TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     model::Model m;
     m.scans.push_back({"s0", "s0.ply", 10, Eigen::Isometry3d::Identity()});
