@@ -255,6 +255,22 @@ TEST(RegistrationPanel, PickSnapSolveUndoRedoOnTheSampleRoom) {
     loaded.loadFrom(content);
     EXPECT_EQ(loaded.picks().size(), n);
     EXPECT_EQ(loaded.targetIds(), panel.collection()->targetIds());
+    for (const auto& p : loaded.picks()) EXPECT_EQ(p.kind, TargetKind::Sphere) << p.target << "@" << p.scan;
+    // A disc pick stays a disc through the project (it once came back as a sphere).
+    PickCollection::State withDisc = panel.collection()->state();
+    withDisc.picks.front().kind = TargetKind::Disc;
+    PickCollection edited;
+    edited.setState(withDisc);
+    project::ProjectContent content2;
+    edited.saveTo(content2);
+    EXPECT_EQ(content2.metadata.at(PickCollection::kDiscPicksKey),
+              observationKey(withDisc.picks.front().target, withDisc.picks.front().scan));
+    PickCollection reloaded;
+    reloaded.loadFrom(content2);
+    ASSERT_EQ(reloaded.picks().size(), n);
+    for (const auto& p : reloaded.picks())
+        EXPECT_EQ(p.kind, p.target == withDisc.picks.front().target && p.scan == withDisc.picks.front().scan ? TargetKind::Disc
+                                                                                                               : TargetKind::Sphere);
 }
 
 TEST(RegistrationPanel, SwappedTargetsAreFlaggedAndExcludedOnRequest) {

@@ -100,12 +100,19 @@ void PickCollection::saveTo(project::ProjectContent& content) const {
     content.picks = corePicks();
     content.targets = state_.targets;
     content.registrations = state_.records;
-    std::string joined;
-    for (const auto& key : state_.excludedObservations) joined += (joined.empty() ? "" : ";") + key;
-    if (joined.empty())
-        content.metadata.erase(kExcludedObservationsKey);
-    else
-        content.metadata[kExcludedObservationsKey] = joined;
+    auto setList = [&](const char* key, const std::vector<std::string>& items) {
+        std::string joined;
+        for (const auto& item : items) joined += (joined.empty() ? "" : ";") + item;
+        if (joined.empty())
+            content.metadata.erase(key);
+        else
+            content.metadata[key] = joined;
+    };
+    setList(kExcludedObservationsKey, {state_.excludedObservations.begin(), state_.excludedObservations.end()});
+    std::vector<std::string> discs;
+    for (const auto& p : state_.picks)
+        if (p.kind == TargetKind::Disc) discs.push_back(observationKey(p.target, p.scan));
+    setList(kDiscPicksKey, discs);
 }
 
 void PickCollection::loadFrom(const project::ProjectContent& content) {
@@ -119,11 +126,19 @@ void PickCollection::loadFrom(const project::ProjectContent& content) {
     }
     s.targets = content.targets;
     s.records = content.registrations;
-    if (const auto it = content.metadata.find(kExcludedObservationsKey); it != content.metadata.end()) {
-        std::istringstream in(it->second);
-        for (std::string key; std::getline(in, key, ';');)
-            if (!key.empty()) s.excludedObservations.insert(key);
-    }
+    auto list = [&](const char* key) {
+        std::set<std::string> out;
+        if (const auto it = content.metadata.find(key); it != content.metadata.end()) {
+            std::istringstream in(it->second);
+            for (std::string item; std::getline(in, item, ';');)
+                if (!item.empty()) out.insert(item);
+        }
+        return out;
+    };
+    s.excludedObservations = list(kExcludedObservationsKey);
+    const auto discs = list(kDiscPicksKey);
+    for (auto& p : s.picks)
+        if (discs.count(observationKey(p.target, p.scan))) p.kind = TargetKind::Disc;
     setState(std::move(s));
 }
 

@@ -7,7 +7,8 @@
 // Edits are whole-state snapshots (State) set by the undo commands in
 // widgets/panels/RegistrationCommands.h, so undo and redo are exact. Saved into the project's picks,
 // targets and registrations tables (SessionPart); per-observation exclusions go into the metadata
-// key kExcludedObservationsKey (docs/formats/project.md). The fit figures and the per-observation
+// key kExcludedObservationsKey, the target kind of disc picks into kDiscPicksKey
+// (docs/formats/project.md). The fit figures and the per-observation
 // residuals of the last solve are not in the project file: after loading they show as unknown until
 // the next solve. GUI thread only.
 #include "core/registration/Registration.h"
@@ -44,6 +45,7 @@ class PickCollection : public QObject, public SessionPart {
     Q_OBJECT
 public:
     static constexpr const char* kExcludedObservationsKey = "registration.excluded_observations";
+    static constexpr const char* kDiscPicksKey = "registration.disc_picks"; // picks snapped as discs; others are spheres
 
     struct State {
         std::vector<TargetPick> picks;
