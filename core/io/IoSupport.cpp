@@ -145,4 +145,11 @@ Status OutputFile::commit() {
     return {};
 }
 
+Status writeWholeFile(const fs::path& file, std::string_view bytes, std::string_view writer) {
+    auto out = OutputFile::open(file, writer);
+    if (!out) return out.error();
+    (*out)->buffer.assign(bytes);
+    return (*out)->commit();
+}
+
 } // namespace scantag::io::detail

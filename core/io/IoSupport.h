@@ -109,6 +109,9 @@ private:
     bool committed_ = false;
 };
 
+// The whole of `bytes` as `file`, through an OutputFile (all or nothing).
+Status writeWholeFile(const std::filesystem::path& file, std::string_view bytes, std::string_view writer);
+
 // How many points between progress reports and cancel checks.
 inline constexpr std::size_t kProgressStride = 65536;
 

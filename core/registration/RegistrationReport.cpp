@@ -183,10 +183,7 @@ model::RegistrationSummary toModelSummary(const RegistrationResult& r) {
 }
 
 Status writeTextFile(const std::filesystem::path& file, const std::string& text, const std::string& writer) {
-    auto f = io::detail::OutputFile::open(file, writer);
-    if (!f) return f.error();
-    (*f)->buffer = text;
-    return (*f)->commit();
+    return io::detail::writeWholeFile(file, text, writer);
 }
 
 Status writeRegistrationReport(const std::filesystem::path& dir, const std::vector<Scan>& scans, const RegistrationResult& r,
@@ -200,7 +197,7 @@ Status writeRegistrationReport(const std::filesystem::path& dir, const std::vect
     if (auto st = writeTextFile(dir / "residuals.csv", residualsCsv(scans, r), w); !st) return st;
     auto png = renderTopViewPng(scans, r);
     if (png) {
-        if (auto st = writeTextFile(dir / "topview.png", std::string(png->begin(), png->end()), w); !st) return st;
+        if (auto st = io::detail::writeWholeFile(dir / "topview.png", {reinterpret_cast<const char*>(png->data()), png->size()}, w); !st) return st;
     }
     ctx.report(0.5);
 

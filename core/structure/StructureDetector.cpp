@@ -155,10 +155,7 @@ Status writeLabelImagePng(const std::filesystem::path& file, const Wall& wall, s
     }
     std::vector<uchar> png;
     if (!cv::imencode(".png", m, png)) return makeError(ErrorCode::Internal, "structure: PNG encoding failed for " + file.string());
-    auto out = io::detail::OutputFile::open(file, "structure label image");
-    if (!out) return out.error();
-    (*out)->buffer.assign(reinterpret_cast<const char*>(png.data()), png.size());
-    return (*out)->commit();
+    return io::detail::writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure label image");
 }
 
 } // namespace scantag::structure

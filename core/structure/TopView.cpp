@@ -75,10 +75,7 @@ Status writeTopViewPng(const std::filesystem::path& file, const StructureResult&
     cv::putText(img, "1 m", {20, h - 28}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     std::vector<uchar> png;
     if (!cv::imencode(".png", img, png)) return makeError(ErrorCode::Internal, "structure: PNG encoding failed for " + file.string());
-    auto out = io::detail::OutputFile::open(file, "structure top view");
-    if (!out) return out.error();
-    (*out)->buffer.assign(reinterpret_cast<const char*>(png.data()), png.size());
-    return (*out)->commit();
+    return io::detail::writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure top view");
 }
 
 } // namespace scantag::structure
