@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+using scantag::testing::ProcessResult;
 using scantag::testing::runProcess;
 namespace fs = std::filesystem;
 
@@ -33,15 +34,20 @@ const fs::path& simulatedRoom() {
     }();
     return dir;
 }
+// `run --detect` on a simulated room's three scans, picks and tags, as the sample project does.
+ProcessResult runDetect(const fs::path& room, const fs::path& out) {
+    return runProcess(kCli, {"run", (room / "scan_00.ply").string(), (room / "scan_01.ply").string(), (room / "scan_02.ply").string(),
+                             "--picks", (room / "picks.csv").string(), "--tags", (room / "tags.csv").string(), "--detect",
+                             "--out", out.string()});
+}
+
 } // namespace
 
 TEST(CliDetect, WritesStructureAndLabelImages) {
     const fs::path& d = simulatedRoom();
     const fs::path out = kTmp / "out";
     fs::remove_all(out);
-    auto r = runProcess(kCli, {"run", (d / "scan_00.ply").string(), (d / "scan_01.ply").string(), (d / "scan_02.ply").string(),
-                               "--picks", (d / "picks.csv").string(), "--tags", (d / "tags.csv").string(), "--detect",
-                               "--out", out.string()});
+    auto r = runDetect(d, out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("structure: floor"), std::string::npos) << r.out;
     auto m = scantag::model::readModelFile(out);
@@ -169,9 +175,7 @@ TEST(CliDetect, SampleLRoomMatchesGroundTruth) {
     ASSERT_EQ(s.exitCode, 0) << s.err;
     const fs::path out = kTmp / "sample-L-out";
     fs::remove_all(out);
-    auto r = runProcess(kCli, {"run", (d / "scan_00.ply").string(), (d / "scan_01.ply").string(), (d / "scan_02.ply").string(),
-                               "--picks", (d / "picks.csv").string(), "--tags", (d / "tags.csv").string(), "--detect",
-                               "--out", out.string()});
+    auto r = runDetect(d, out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto truth = nlohmann::json::parse(std::ifstream(d / "ground_truth.json"));
     const auto model = nlohmann::json::parse(std::ifstream(out / "model.json"));
