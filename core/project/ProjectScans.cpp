@@ -8,8 +8,6 @@
 #include "core/project/Sqlite.h"
 #include "core/project/StoredValues.h"
 
-#include <sys/mman.h>
-
 #include <array>
 #include <cstring>
 #include <deque>
@@ -79,17 +77,6 @@ std::vector<std::string> splitFields(const std::string& s) {
 
 std::size_t chunkCount(std::size_t n, std::size_t per) { return (n + per - 1) / per; }
 
-// Sizes an attribute array for decoding into. Large arrays are asked to use transparent huge
-// pages before their first touch: faulting in 4 KiB pages costs about as much as decoding them.
-template <typename T>
-void sizeForDecode(std::vector<T>& v, std::size_t n) {
-    v.reserve(n);
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(v.data()) + n * sizeof(T)) & ~(kHuge - 1);
-    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
-    v.resize(n);
-}
 
 } // namespace
 
@@ -363,16 +350,17 @@ Result<Scan> ProjectStore::loadScan(const std::string& name, const TaskContext& 
     scan.scannerOrigin = info.scannerOrigin;
     Cloud& c = scan.cloud;
     c.origin = row.cloudOrigin;
-    sizeForDecode(c.positions, n);
+    // No huge-page advice: as for Cloud::reserve, it made loads slower here (docs/benchmarks.md).
+    c.positions.resize(n);
     for (const auto& f : info.fields) {
-        if (f == "intensity") sizeForDecode(c.intensity, n);
-        if (f == "rgb") sizeForDecode(c.rgb, n);
-        if (f == "normals") sizeForDecode(c.normals, n);
+        if (f == "intensity") c.intensity.resize(n);
+        if (f == "rgb") c.rgb.resize(n);
+        if (f == "normals") c.normals.resize(n);
     }
     if (cells) {
         c.grid.rows = info.gridRows;
         c.grid.cols = info.gridCols;
-        sizeForDecode(c.grid.cellToPoint, cells);
+        c.grid.cellToPoint.resize(cells);
     }
     const auto views = fieldViews(c);
 
