@@ -6,9 +6,9 @@
 // per run.
 #include "core/structure/Preprocess.h"
 
+#include "core/geometry/PcaNormal.h"
 #include "core/structure/Parallel.h"
 
-#include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -227,17 +227,7 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
             for (std::size_t j = 1; j < got; ++j) sum += std::sqrt(double(d2[j])); // j = 0 is the point itself
             meanDist[i] = got > 1 ? float(sum / double(got - 1)) : 0.f;
             if (normals && got >= 3) {
-                Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-                for (std::size_t j = 0; j < got; ++j) mean += cloud.positions[idx[j]];
-                mean /= float(got);
-                Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
-                for (std::size_t j = 0; j < got; ++j) {
-                    const Eigen::Vector3f d = cloud.positions[idx[j]] - mean;
-                    cov += d * d.transpose();
-                }
-                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es;
-                es.computeDirect(cov);
-                Eigen::Vector3f nrm = es.eigenvectors().col(0);
+                const Eigen::Vector3f nrm = pcaNormal(cloud.positions, idx.data(), got);
                 (*normals)[i] = nrm.z() < 0 ? Eigen::Vector3f(-nrm) : nrm;
             }
         }

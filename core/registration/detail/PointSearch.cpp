@@ -1,6 +1,7 @@
 #include "core/registration/detail/PointSearch.h"
 
-#include <Eigen/Eigenvalues>
+#include "core/geometry/PcaNormal.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -48,18 +49,7 @@ namespace {
 
 Eigen::Vector3f normalOf(const std::vector<Eigen::Vector3f>& pts, const std::uint32_t* idx, std::size_t n,
                          const Eigen::Vector3f& viewpoint, const Eigen::Vector3f& at) {
-    if (n < 3) return Eigen::Vector3f::Zero();
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (std::size_t a = 0; a < n; ++a) mean += pts[idx[a]].cast<double>();
-    mean /= double(n);
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t a = 0; a < n; ++a) {
-        const Eigen::Vector3d d = pts[idx[a]].cast<double>() - mean;
-        cov.noalias() += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(cov);
-    Eigen::Vector3f nrm = es.eigenvectors().col(0).cast<float>();
+    Eigen::Vector3f nrm = pcaNormal(pts, idx, n);
     if (nrm.dot(viewpoint - at) < 0) nrm = -nrm;
     return nrm;
 }
