@@ -78,17 +78,18 @@ std::optional<Eigen::Isometry3d> robustPose(const std::vector<Pair>& pairs, cons
     if (bestCount < 3) return guardRotation ? robustPose(pairs, expected, inlierM, false) : std::nullopt;
     // The fallback's pairs hold a target once per other scan that sees it, all with the same `from`;
     // solveRigid refuses coincident points, so inliers of one target are merged (mean `to`).
-    std::map<std::string, std::pair<std::size_t, Eigen::Vector3d>> merged; // target -> (pair, summed to)
-    std::map<std::string, int> count;
+    struct Merged { Eigen::Vector3d from, toSum = Eigen::Vector3d::Zero(); int n = 0; };
+    std::map<std::string, Merged> merged;
     for (std::size_t i : bestInliers) {
-        auto& m = merged.try_emplace(*pairs[i].target, i, Eigen::Vector3d::Zero()).first->second;
-        m.second += pairs[i].to;
-        ++count[*pairs[i].target];
+        Merged& m = merged[*pairs[i].target];
+        m.from = pairs[i].from;
+        m.toSum += pairs[i].to;
+        ++m.n;
     }
     std::vector<Eigen::Vector3d> from, to;
     for (const auto& [target, m] : merged) {
-        from.push_back(pairs[m.first].from);
-        to.push_back(m.second / count[target]);
+        from.push_back(m.from);
+        to.push_back(m.toSum / m.n);
     }
     auto fit = solveRigid(from, to, "leave-one-out");
     if (!fit) return std::nullopt;
