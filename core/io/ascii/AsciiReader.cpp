@@ -1,22 +1,16 @@
-// ASCII point tables. The text is parsed in place (no line copies), in blocks of about 1 MiB cut at
-// line ends. Two threads take blocks in turn, each parses its block into its own small staging
-// arrays (hot in cache), then appends them to the cloud when every earlier block has been
-// appended. So the file is touched once, front to back by both threads together, the pages behind
-// the last appended block can leave the resident set, and the cloud fills in file order: the result
-// does not depend on the thread count.
+// ASCII point tables. The text is parsed in place (no line copies), by the two-thread block parse
+// of core/io/ascii/LineBlocks.h.
 #include "core/io/AsciiIO.h"
 
 #include "core/io/IoSupport.h"
 #include "core/io/ascii/AsciiLayout.h"
 #include "core/io/ascii/AsciiLine.h"
+#include "core/io/ascii/LineBlocks.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 namespace scantag::io {
 
@@ -26,7 +20,6 @@ using namespace ascii;
 
 namespace {
 
-constexpr std::size_t kBlockBytes = std::size_t(1) << 20;
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 // One thread's parse of one block, before it joins the cloud.
@@ -56,25 +49,19 @@ public:
         cloud_ = &cloud;
 
         const char* begin = bytes_.data() + L_.dataOffset;
-        end_ = bytes_.data() + bytes_.size();
-        cut_ = begin;
+        const char* end = bytes_.data() + bytes_.size();
         // Each point line holds `columns` numbers and a gap between each: at least 2*columns bytes
         // with its '\n' (the last line of each block may lack it: one byte per block more), so
         // this bounds the points of any text of that size. Reserving only claims address space;
         // pages become resident as the points arrive.
-        const std::size_t bytes = std::size_t(end_ - begin);
-        const std::size_t bound = (bytes + bytes / kBlockBytes + 2) / (2 * std::size_t(L_.columns)) + 1;
+        const std::size_t bytes = std::size_t(end - begin);
+        const std::size_t bound = (bytes + bytes / kLineBlockBytes + 2) / (2 * std::size_t(L_.columns)) + 1;
         cloud.reserve(bound, L_.has(CI), L_.hasRgb(), L_.hasNormals());
 
-        const bool two = bytes > kBlockBytes && std::thread::hardware_concurrency() >= 2;
-        if (two) {
-            std::thread worker([this] { work(); });
-            work();
-            worker.join();
-        } else {
-            work();
-        }
-        if (cancelled_.load()) return fileError(ErrorCode::Cancelled, kAsciiReader, file_, {}, "cancelled");
+        const bool complete = forEachLineBlock<Staging>(
+            begin, end, [this](const char* b, const char* e, Staging& st) { parse(b, e, st); },
+            [this](const char*, const char* e, const Staging& st) { return append(e, st); });
+        if (!complete) return fileError(ErrorCode::Cancelled, kAsciiReader, file_, {}, "cancelled");
 
         const std::string where = std::string(kAsciiReader) + ": " + file_.filename().string() + ": ";
         if (bad_ * 2 > lines_)
@@ -102,47 +89,7 @@ public:
     }
 
 private:
-    struct Block {
-        const char* begin;
-        const char* end;
-    };
-
-    // The next block and its index, cut at the first line end 1 MiB on. Blocks are cut as the
-    // threads ask for them, never all up front: a cut touches the file there, and where the page
-    // cache holds large folios (ext4 on Linux 6) one touch maps a whole folio of up to 2 MiB, so
-    // cutting every block first made the whole file resident before parsing began.
-    bool takeBlock(Block& blk, std::size_t& index) {
-        std::lock_guard lock(cutMutex_);
-        if (cut_ >= end_) return false;
-        const char* cut = cut_ + std::min(kBlockBytes, std::size_t(end_ - cut_));
-        if (cut < end_) {
-            const void* nl = std::memchr(cut, '\n', std::size_t(end_ - cut));
-            cut = nl ? static_cast<const char*>(nl) + 1 : end_;
-        }
-        blk = {cut_, cut};
-        cut_ = cut;
-        index = blocksCut_++;
-        return true;
-    }
-
-    // Both threads run this: take the next block, parse it, wait for its turn, append it.
-    void work() {
-        Staging st;
-        Block blk{};
-        std::size_t b = 0;
-        while (takeBlock(blk, b)) {
-            if (!cancelled_.load()) parse(blk, st);
-            for (std::size_t t = turn_.load(std::memory_order_acquire); t != b; t = turn_.load(std::memory_order_acquire))
-                turn_.wait(t, std::memory_order_acquire);
-            if (!cancelled_.load()) append(blk, st);
-            turn_.store(b + 1, std::memory_order_release);
-            turn_.notify_all();
-        }
-    }
-
-    void parse(const Block& blk, Staging& c) {
-        const char* p = blk.begin;
-        const char* const end = blk.end;
+    void parse(const char* p, const char* const end, Staging& c) {
         const char sep = L_.separator;
         const int columns = L_.columns, keep = L_.neededColumns;
         const int cx = L_.column[CX], cy = L_.column[CY], cz = L_.column[CZ], ci = L_.column[CI];
@@ -201,9 +148,9 @@ private:
         to.insert(to.end(), from.begin(), from.begin() + std::ptrdiff_t(n));
     }
 
-    // Runs in block order, one block at a time (the turn counter orders the threads), so the
-    // totals, progress and cancel check need no lock.
-    void append(const Block& blk, const Staging& c) {
+    // Runs in block order, one block at a time, so the totals and progress need no lock. False
+    // stops the parse: cancelled.
+    bool append(const char* blockEnd, const Staging& c) {
         Cloud& cloud = *cloud_;
         appendFirst(cloud.positions, c.positions, c.points);
         if (L_.has(CI)) appendFirst(cloud.intensity, c.intensity, c.points);
@@ -221,8 +168,8 @@ private:
         iMax_ = std::max(iMax_, c.iMax);
         // Progress is the fraction of the bytes consumed, which Importer::read also uses to let
         // the pages behind leave the resident set.
-        ctx_.report(double(blk.end - bytes_.data()) / double(bytes_.size()));
-        if (ctx_.cancelled()) cancelled_.store(true);
+        ctx_.report(double(blockEnd - bytes_.data()) / double(bytes_.size()));
+        return !ctx_.cancelled();
     }
 
     static std::uint8_t toByte(double v) {
@@ -254,12 +201,6 @@ private:
     const AsciiLayout& L_;
     Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
     Cloud* cloud_ = nullptr;
-    std::mutex cutMutex_;
-    const char* cut_ = nullptr; // start of the next block to cut (cutMutex_)
-    const char* end_ = nullptr;
-    std::size_t blocksCut_ = 0; // (cutMutex_)
-    std::atomic<std::size_t> turn_{0};
-    std::atomic<bool> cancelled_{false};
     // Totals, written by append() only.
     std::size_t linesBefore_ = 0, bad_ = 0, lines_ = 0, nonFinite_ = 0;
     std::size_t firstBadLine_ = kNone;
