@@ -228,6 +228,69 @@ TEST(PcdSynthetic, SeparateColourChannels) {
     EXPECT_EQ(rb->scans[0].cloud.rgb[5], (Rgb8{0x10, 0x20, 0x30}));
 }
 
+// A normal component without the other two is no normal: it used to be written into the absent
+// normals array of a binary_compressed cloud (a crash found by the byte-flip test).
+TEST(PcdSynthetic, ALoneNormalComponentIsSkippedInEveryEncoding) {
+    const std::vector<SynthField> fields{{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}, {"normal_x", 'F', 4, 1}};
+    std::vector<std::vector<double>> v;
+    for (int i = 0; i < 20000; ++i) v.push_back({double(i), 1, 2, 0.5});
+    for (const auto& [what, bytes] : {std::pair<const char*, std::string>{"binary", pcdBinary(fields, v, v.size(), 1)},
+                                      {"compressed", pcdCompressed(fields, v, v.size(), 1)},
+                                      {"ascii", asciiOf(fields, v, v.size(), 1)}}) {
+        auto r = parsePcdBytes(bytes, "lone.pcd");
+        ASSERT_TRUE(r.ok()) << what << ": " << r.error().describe();
+        const Cloud& c = r->scans[0].cloud;
+        EXPECT_EQ(c.size(), v.size()) << what;
+        EXPECT_FALSE(c.hasNormals()) << what;
+        expectPoint(c, 19999, 19999, 1, 2);
+    }
+}
+
+// Enough points for several ASCII blocks and binary chunks, so both threads work: the points come
+// out in file order, far coordinates keep their origin, and an error in a late block names its line.
+TEST(PcdSynthetic, LargeFilesKeepFileOrderAndNameTheBadLine) {
+    const std::vector<SynthField> fields{{"x", 'F', 8, 1}, {"y", 'F', 8, 1}, {"z", 'F', 4, 1}, {"intensity", 'F', 4, 1}, {"rgb", 'U', 4, 1}};
+    const std::size_t n = 150000;
+    std::vector<std::vector<double>> v;
+    for (std::size_t i = 0; i < n; ++i)
+        v.push_back({500000.0 + double(i) * 0.001, 4100000.0 - double(i % 977), double(i % 13), double(i % 100) / 100.0, double(i % 0xFFFFFF)});
+    const std::string ascii = asciiOf(fields, v, n, 1);
+    ASSERT_GT(ascii.size(), std::size_t(4) << 20);
+    for (const auto& [what, bytes] : {std::pair<const char*, std::string>{"binary", pcdBinary(fields, v, n, 1)}, {"ascii", ascii},
+                                      {"ascii with a trailing line", ascii + "junk after the last point\n"}}) {
+        auto r = parsePcdBytes(bytes, "large.pcd");
+        ASSERT_TRUE(r.ok()) << what << ": " << r.error().describe();
+        const Cloud& c = r->scans[0].cloud;
+        ASSERT_EQ(c.size(), n) << what;
+        EXPECT_EQ(c.origin, Eigen::Vector3d(500000, 4100000, 0)) << what;
+        for (std::size_t i = 0; i < n; i += 997) {
+            const Eigen::Vector3d p = c.pointD(i);
+            ASSERT_NEAR(p.x(), v[i][0], 2e-5) << what << " point " << i;
+            ASSERT_NEAR(p.y(), v[i][1], 1e-4) << what << " point " << i;
+            ASSERT_EQ(p.z(), v[i][2]) << what << " point " << i;
+            ASSERT_NEAR(c.intensity[i], v[i][3], 1e-6) << what << " point " << i;
+            const auto bits = std::uint32_t(v[i][4]);
+            ASSERT_EQ(c.rgb[i], (Rgb8{std::uint8_t(bits >> 16), std::uint8_t(bits >> 8), std::uint8_t(bits)})) << what << " point " << i;
+        }
+    }
+    // Point 120000 is on line 12 + 120000 (11 header lines).
+    const std::size_t lineStart = [&] {
+        std::size_t at = ascii.find("DATA ascii\n") + 11;
+        for (std::size_t i = 0; i < 120000; ++i) at = ascii.find('\n', at) + 1;
+        return at;
+    }();
+    std::string bad = ascii;
+    bad.replace(lineStart, 1, "q");
+    auto r = parsePcdBytes(bad, "bad.pcd");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::MalformedFile);
+    EXPECT_NE(r.error().message.find("line 120012"), std::string::npos) << r.error().describe();
+    EXPECT_NE(r.error().message.find("is not a number"), std::string::npos) << r.error().describe();
+    auto shortFile = parsePcdBytes(ascii.substr(0, lineStart), "short.pcd");
+    ASSERT_FALSE(shortFile.ok());
+    EXPECT_NE(shortFile.error().message.find("file ends after 120000 of the 150000 points"), std::string::npos) << shortFile.error().describe();
+}
+
 TEST(PcdSynthetic, Version06HeaderWithoutCountViewpointPoints) {
     const std::string bytes = "VERSION .6\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\nWIDTH 2\r\nHEIGHT 1\r\nDATA ascii\r\n0 1 2\r\n3 4 5\r\n";
     auto r = parsePcdBytes(bytes, "old.pcd");

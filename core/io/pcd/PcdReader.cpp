@@ -1,18 +1,23 @@
-// PCD data decoding. All three encodings feed one PointSink, so NaN handling, the origin offset,
-// colour unpacking and the organised grid behave the same whatever the encoding. Binary values are
+// PCD data decoding. All three encodings write point i of the file into slot i of the cloud, and
+// share one origin rule, one colour unpacking and one pass that drops non-finite points and fills
+// the organised grid, so these behave the same whatever the encoding. Binary values are
 // read with memcpy (the records are packed, so nothing is aligned); PCD is little endian in
 // practice (PCL writes host order and every PCL platform is little endian).
 #include "core/io/PcdIO.h"
 
 #include "core/io/IoSupport.h"
 #include "core/io/TextScanner.h"
+#include "core/io/ascii/LineBlocks.h"
 #include "core/io/pcd/Lzf.h"
 #include "core/io/pcd/PcdHeader.h"
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <thread>
 
 namespace scantag::io {
 
@@ -21,35 +26,6 @@ using namespace detail;
 using namespace pcd;
 
 namespace {
-
-using Loader = double (*)(const std::uint8_t*);
-
-template <typename T>
-double load(const std::uint8_t* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return double(v);
-}
-
-Loader loaderFor(const PcdField& f) {
-    switch (f.type) {
-    case 'F': return f.size == 8 ? &load<double> : &load<float>;
-    case 'U':
-        switch (f.size) {
-        case 1: return &load<std::uint8_t>;
-        case 2: return &load<std::uint16_t>;
-        case 4: return &load<std::uint32_t>;
-        default: return &load<std::uint64_t>;
-        }
-    default:
-        switch (f.size) {
-        case 1: return &load<std::int8_t>;
-        case 2: return &load<std::int16_t>;
-        case 4: return &load<std::int32_t>;
-        default: return &load<std::int64_t>;
-        }
-    }
-}
 
 // RR, RG, RB are colour stored as three separate fields (x y z r g b), used only when there is
 // no packed rgb / rgba field.
@@ -112,59 +88,25 @@ std::uint32_t rgbBitsOf(const std::uint8_t* p) {
     return bits;
 }
 
+Rgb8 unpackRgb(std::uint32_t bits) { return {std::uint8_t(bits >> 16), std::uint8_t(bits >> 8), std::uint8_t(bits)}; }
+
 std::uint8_t toByte(double v) {
     if (!(v > 0)) return 0;
     if (v >= 255) return 255;
     return std::uint8_t(v + 0.5);
 }
 
-// Turns decoded values into the cloud: origin offset, NaN policy, grid cells.
-class PointSink {
-public:
-    PointSink(const PcdHeader& h, const FieldMap& m, Cloud& cloud)
-        : cloud_(cloud), hasI_(m.field[RI] >= 0), hasRgb_(m.rgb >= 0 || m.channels()), channels_(m.channels()), hasN_(m.normals()) {
-        for (int k = 0; k < 3; ++k) channelScale_[k] = m.channelScale[k];
-        if (h.height > 1) {
-            cloud_.grid.rows = int(h.height);
-            cloud_.grid.cols = int(h.width);
-            cloud_.grid.cellToPoint.assign(std::size_t(h.points), -1);
-        }
-        cloud_.reserve(std::size_t(h.points), hasI_, hasRgb_, hasN_);
-    }
-
-    // v is indexed by Role; `cell` is the point's index in the file.
-    void add(const double* v, std::uint32_t rgbBits, std::size_t cell) {
-        const Eigen::Vector3d p(v[RX], v[RY], v[RZ]);
-        if (!p.allFinite()) {
-            ++dropped_;
-            return;
-        }
-        if (!originSet_) {
-            cloud_.origin = chooseOrigin(p);
-            originSet_ = true;
-        }
-        const Eigen::Vector3f rel = (p - cloud_.origin).cast<float>();
-        if (!rel.allFinite()) {
-            ++dropped_; // beyond float range even relative to the first point
-            return;
-        }
-        if (cloud_.isOrganised()) cloud_.grid.cellToPoint[cell] = std::int32_t(cloud_.positions.size());
-        cloud_.positions.push_back(rel);
-        if (hasI_) cloud_.intensity.push_back(float(v[RI]));
-        if (channels_)
-            cloud_.rgb.push_back({toByte(v[RR] * channelScale_[0]), toByte(v[RG] * channelScale_[1]), toByte(v[RB] * channelScale_[2])});
-        else if (hasRgb_)
-            cloud_.rgb.push_back({std::uint8_t(rgbBits >> 16), std::uint8_t(rgbBits >> 8), std::uint8_t(rgbBits)});
-        if (hasN_) cloud_.normals.emplace_back(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
-    }
-    std::size_t dropped() const { return dropped_; }
-
-private:
-    Cloud& cloud_;
-    bool hasI_, hasRgb_, channels_, hasN_;
-    double channelScale_[3] = {1, 1, 1};
-    bool originSet_ = false;
-    std::size_t dropped_ = 0;
+// One block of PCD ascii lines, parsed by either thread before it joins the cloud in file order.
+// Positions stay double here: the origin is taken from the first finite value of each axis in file
+// order, which only the in-order append knows.
+struct AsciiStaging {
+    std::vector<double> xyz;
+    std::vector<float> intensity;
+    std::vector<Rgb8> rgb;
+    std::vector<Eigen::Vector3f> normals;
+    std::size_t points = 0, lines = 0;
+    std::size_t badPoint = 0, badLine = 0; // points and lines before the first bad line
+    std::string badWhat;                   // empty: the block is clean
 };
 
 class PcdDecoder {
@@ -172,9 +114,9 @@ public:
     PcdDecoder(std::string_view bytes, const fs::path& file, const TaskContext& ctx, const PcdHeader& h, const FieldMap& m)
         : bytes_(bytes), file_(file), ctx_(ctx), h_(h), m_(m) {}
 
+    // Every encoding writes point i of the file into slot i (POINTS slots, after each decoder has
+    // checked POINTS against the bytes present), then one pass drops the non-finite points.
     Status run(Cloud& cloud) {
-        // Each decoder checks POINTS against the bytes present before it builds the sink, whose
-        // constructor reserves POINTS slots.
         Status s;
         switch (h_.encoding) {
         case PcdEncoding::Ascii: s = ascii(cloud); break;
@@ -182,6 +124,8 @@ public:
         case PcdEncoding::BinaryCompressed: s = compressed(cloud); break;
         }
         if (!s) return s;
+        cloud.origin = Eigen::Vector3d(axisOrigin_[0], axisOrigin_[1], axisOrigin_[2]);
+        dropNonFinite(cloud);
         if (dropped_ && !cloud.isOrganised())
             ctx_.warn(std::string(kPcdReader) + ": " + file_.filename().string() + ": " + std::to_string(dropped_) + " of " +
                       std::to_string(h_.points) + " points have a non-finite x, y or z and were dropped");
@@ -193,51 +137,112 @@ private:
         return fileError(ErrorCode::MalformedFile, kPcdReader, file_, position, what);
     }
     Error byteError(std::size_t at, std::string_view what) const { return bad("byte " + std::to_string(at), what); }
-    bool tick(std::size_t i, std::size_t pos) const {
-        if (i % kProgressStride != 0) return true;
-        ctx_.report(double(pos) / double(bytes_.size()));
-        return !ctx_.cancelled();
-    }
     Error cancelled() const { return fileError(ErrorCode::Cancelled, kPcdReader, file_, {}, "cancelled"); }
-
-    // Field j of point i lives at base[j] + i * step[j]: packed records and planes differ only in
-    // these two numbers.
-    Status planes(Cloud& cloud, const std::uint8_t* const* base, const std::size_t* step, std::size_t progressBase,
-                  std::size_t progressSpan) {
-        PointSink sink(h_, m_, cloud);
-        Loader load[kScalarRoles] = {};
-        for (int r = 0; r < kScalarRoles; ++r)
-            if (m_.field[r] >= 0) load[r] = loaderFor(h_.fields[std::size_t(m_.field[r])]);
-        double v[kScalarRoles] = {};
-        const std::size_t n = std::size_t(h_.points);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!tick(i, progressBase + (n ? progressSpan * i / n : 0))) return cancelled();
-            for (int r = 0; r < kScalarRoles; ++r)
-                if (load[r]) v[r] = load[r](base[r] + i * step[r]);
-            const std::uint32_t bits = m_.rgb >= 0 ? rgbBitsOf(base[kScalarRoles] + i * step[kScalarRoles]) : 0;
-            sink.add(v, bits, i);
-        }
-        dropped_ = sink.dropped();
-        return {};
-    }
 
     std::size_t need() const { return std::size_t(h_.points) * h_.recordBytes; }
 
+    void prepareSlots(Cloud& cloud) const {
+        const std::size_t n = std::size_t(h_.points);
+        const bool hasI = m_.field[RI] >= 0, hasRgb = m_.rgb >= 0 || m_.channels(), hasN = m_.normals();
+        if (h_.height > 1) {
+            cloud.grid.rows = int(h_.height);
+            cloud.grid.cols = int(h_.width);
+            cloud.grid.cellToPoint.assign(n, -1);
+        }
+        cloud.reserve(n, hasI, hasRgb, hasN);
+        cloud.positions.resize(n);
+        if (hasI) cloud.intensity.resize(n);
+        if (hasRgb) cloud.rgb.resize(n);
+        if (hasN) cloud.normals.resize(n);
+    }
+
+    struct Plane {
+        std::size_t begin, end, valueBytes;
+        int role; // a Role, kScalarRoles for packed rgb, -1 when unused
+        const PcdField& field;
+    };
+
+    // A normal component alone is not kept (the cloud has normals only when all three are there).
+    bool usedRole(int r) const { return (r < RNX || r > RNZ) || m_.normals(); }
+
+    // The fields as planes of n values each, in file order (binary_compressed's layout); binary
+    // records use the same list with begin as the offset within a record.
+    std::vector<Plane> planesOf(std::size_t n) const {
+        std::vector<Plane> planes;
+        for (std::size_t f = 0; f < h_.fields.size(); ++f) {
+            const PcdField& fd = h_.fields[f];
+            Plane p{fd.offset * n, (fd.offset + fd.bytes()) * n, fd.bytes(), -1, fd};
+            for (int r = 0; r < kScalarRoles; ++r)
+                if (m_.field[r] == int(f) && usedRole(r)) p.role = r;
+            if (m_.rgb == int(f)) p.role = kScalarRoles;
+            if (p.begin < p.end) planes.push_back(p);
+        }
+        return planes;
+    }
+
+    // Records are fixed size, so two threads decode them in chunks taken in file order (both move
+    // front to back together, as the progress hint assumes). A chunk of records is small enough
+    // to stay in cache while each field's loop walks it.
     Status binary(Cloud& cloud) {
         const std::size_t avail = bytes_.size() - h_.dataOffset;
         if (h_.points && avail / h_.points < h_.recordBytes)
             return byteError(h_.dataOffset, "DATA binary needs " + std::to_string(h_.points) + " records of " + std::to_string(h_.recordBytes) +
                                                 " bytes (" + std::to_string(need()) + "), only " + std::to_string(avail) + " bytes remain");
         const auto* data = reinterpret_cast<const std::uint8_t*>(bytes_.data()) + h_.dataOffset;
-        const std::uint8_t* base[kScalarRoles + 1] = {};
-        std::size_t step[kScalarRoles + 1] = {};
-        for (int r = 0; r <= kScalarRoles; ++r) {
-            const int f = r < kScalarRoles ? m_.field[r] : m_.rgb;
-            if (f < 0) continue;
-            base[r] = data + h_.fields[std::size_t(f)].offset;
-            step[r] = h_.recordBytes;
+        const std::size_t n = std::size_t(h_.points), stride = h_.recordBytes;
+        prepareSlots(cloud);
+        std::vector<Plane> planes;
+        for (const Plane& p : planesOf(1))
+            if (p.role >= 0) planes.push_back(p);
+        for (const Plane& p : planes)
+            if (p.role >= RX && p.role <= RZ) setAxisOrigin(p, data + p.begin, stride, n);
+
+        constexpr std::size_t kChunk = 8192;
+        const std::size_t chunks = (n + kChunk - 1) / kChunk;
+        std::atomic<std::size_t> next{0};
+        std::atomic<bool> stop{false};
+        auto work = [&](bool caller) {
+            for (std::size_t c = next++; c < chunks && !stop.load(std::memory_order_relaxed); c = next++) {
+                const std::size_t first = c * kChunk, count = std::min(kChunk, n - first);
+                for (const Plane& p : planes) scatter(cloud, p, data + p.begin + first * stride, stride, first, count);
+                if (caller && c % 8 == 0) {
+                    // The other thread is at most a chunk or two behind this one.
+                    ctx_.report(double(h_.dataOffset + (c > 2 ? c - 2 : 0) * kChunk * stride) / double(bytes_.size()));
+                    if (ctx_.cancelled()) stop.store(true);
+                }
+            }
+        };
+        if (chunks > 1 && std::thread::hardware_concurrency() >= 2) {
+            std::thread worker(work, false);
+            work(true);
+            worker.join();
+        } else {
+            work(true);
         }
-        return planes(cloud, base, step, h_.dataOffset, need());
+        if (stop.load()) return cancelled();
+        return {};
+    }
+
+    // The first finite value of an axis, in file order, picks that axis's origin offset (the
+    // chooseOrigin rule applied per axis: binary_compressed has x, y and z in separate planes, long
+    // before a point is whole, and every encoding follows the same rule).
+    void setAxisOrigin(const Plane& p, const std::uint8_t* src, std::size_t stride, std::size_t n) {
+        visitType(p.field, [&](auto tag) {
+            using T = decltype(tag);
+            for (std::size_t i = 0; i < n; ++i) {
+                T v;
+                std::memcpy(&v, src + i * stride, sizeof(T));
+                if (std::isfinite(double(v))) {
+                    noteAxisValue(p.role - RX, double(v));
+                    return;
+                }
+            }
+        });
+    }
+    void noteAxisValue(int axis, double v) {
+        if (axisOriginSet_[axis]) return;
+        axisOrigin_[axis] = chooseOrigin(Eigen::Vector3d(v, 0, 0)).x();
+        axisOriginSet_[axis] = true;
     }
 
     Status compressed(Cloud& cloud) {
@@ -260,33 +265,12 @@ private:
 
     // PCL stores each field as a plane: all points' values of field 0, then of field 1, ... The
     // LZF stream is decoded in windows and each piece of a plane goes straight to its attribute
-    // array at the point's file index; a last pass drops non-finite points and closes the gaps.
-    // No buffer of the decoded size exists, so the load costs about the cloud, in time and memory.
-    // x, y and z come in separate planes, long before a point is whole, so each axis takes its
-    // origin offset from its own first finite value (the chooseOrigin rule applied per axis).
+    // array at the point's file index. No buffer of the decoded size exists, so the load costs
+    // about the cloud, in time and memory.
     Status decodePlanes(Cloud& cloud, const char* packedData, std::size_t packed, std::size_t raw, std::size_t at) {
         const std::size_t n = std::size_t(h_.points);
-        const bool hasI = m_.field[RI] >= 0, channels = m_.channels(), hasRgb = m_.rgb >= 0 || channels, hasN = m_.normals();
-        if (h_.height > 1) {
-            cloud.grid.rows = int(h_.height);
-            cloud.grid.cols = int(h_.width);
-            cloud.grid.cellToPoint.assign(n, -1);
-        }
-        cloud.reserve(n, hasI, hasRgb, hasN);
-        cloud.positions.resize(n);
-        if (hasI) cloud.intensity.resize(n);
-        if (hasRgb) cloud.rgb.resize(n);
-        if (hasN) cloud.normals.resize(n);
-
-        std::vector<Plane> planes;
-        for (std::size_t f = 0; f < h_.fields.size(); ++f) {
-            const PcdField& fd = h_.fields[f];
-            Plane p{fd.offset * n, (fd.offset + fd.bytes()) * n, fd.bytes(), -1, fd};
-            for (int r = 0; r < kScalarRoles; ++r)
-                if (m_.field[r] == int(f)) p.role = r;
-            if (m_.rgb == int(f)) p.role = kScalarRoles;
-            if (p.begin < p.end) planes.push_back(p);
-        }
+        prepareSlots(cloud);
+        const std::vector<Plane> planes = planesOf(n);
         std::size_t plane = 0;
         const LzfChunkFn take = [&](const std::uint8_t* data, std::size_t offset, std::size_t len) -> std::ptrdiff_t {
             ctx_.report((double(at) + double(packed) * double(offset) / double(raw)) / double(bytes_.size()));
@@ -301,7 +285,10 @@ private:
                 } else {
                     const std::size_t values = (upTo - cur) / p.valueBytes;
                     if (values == 0) break; // a value straddles the chunk end: it comes again
-                    scatter(cloud, p, data + (cur - offset), (cur - p.begin) / p.valueBytes, values);
+                    const std::uint8_t* src = data + (cur - offset);
+                    // Pieces of a plane arrive in order, so its first finite value comes first.
+                    if (p.role >= RX && p.role <= RZ && !axisOriginSet_[p.role - RX]) setAxisOrigin(p, src, p.valueBytes, values);
+                    scatter(cloud, p, src, p.valueBytes, (cur - p.begin) / p.valueBytes, values);
                     cur += values * p.valueBytes;
                 }
                 if (cur == p.end) ++plane;
@@ -316,16 +303,8 @@ private:
         if (got < 0) return byteError(at + problemAt, "LZF data is corrupt: " + problem);
         if (std::size_t(got) != raw || plane != planes.size())
             return byteError(at, "LZF data decodes to " + std::to_string(got) + " bytes, the header says " + std::to_string(raw));
-        cloud.origin = Eigen::Vector3d(axisOrigin_[0], axisOrigin_[1], axisOrigin_[2]);
-        dropNonFinite(cloud);
         return {};
     }
-
-    struct Plane {
-        std::size_t begin, end, valueBytes;
-        int role; // a Role, kScalarRoles for packed rgb, -1 when unused
-        const PcdField& field;
-    };
 
     template <typename F>
     static void visitType(const PcdField& f, F&& fn) {
@@ -348,14 +327,12 @@ private:
         }
     }
 
-    // Values [first, first + count) of one plane into their attribute slots.
-    void scatter(Cloud& cloud, const Plane& p, const std::uint8_t* src, std::size_t first, std::size_t count) {
+    // Values [first, first + count) of one field, `stride` bytes apart from src, into their
+    // attribute slots. The axes' origins are set before.
+    void scatter(Cloud& cloud, const Plane& p, const std::uint8_t* src, std::size_t stride, std::size_t first, std::size_t count) const {
         if (p.role == kScalarRoles) {
             Rgb8* out = cloud.rgb.data() + first;
-            for (std::size_t i = 0; i < count; ++i) {
-                const std::uint32_t bits = rgbBitsOf(src + 4 * i);
-                out[i] = {std::uint8_t(bits >> 16), std::uint8_t(bits >> 8), std::uint8_t(bits)};
-            }
+            for (std::size_t i = 0; i < count; ++i) out[i] = unpackRgb(rgbBitsOf(src + stride * i));
             return;
         }
         visitType(p.field, [&](auto tag) {
@@ -363,8 +340,8 @@ private:
             auto each = [&](auto&& put) {
                 for (std::size_t i = 0; i < count; ++i) {
                     T v;
-                    std::memcpy(&v, src + i * sizeof(T), sizeof(T));
-                    put(first + i, double(v));
+                    std::memcpy(&v, src + i * stride, sizeof(T));
+                    put(first + i, v);
                 }
             };
             switch (p.role) {
@@ -372,21 +349,17 @@ private:
             case RY:
             case RZ: {
                 const int a = p.role - RX;
-                each([&](std::size_t k, double v) {
-                    if (!axisOriginSet_[a] && std::isfinite(v)) {
-                        axisOrigin_[a] = chooseOrigin(Eigen::Vector3d(v, 0, 0)).x();
-                        axisOriginSet_[a] = true;
-                    }
-                    cloud.positions[k][a] = float(v - axisOrigin_[a]);
-                });
+                const double o = axisOrigin_[a];
+                if (o == 0) each([&](std::size_t k, T v) { cloud.positions[k][a] = float(v); });
+                else each([&](std::size_t k, T v) { cloud.positions[k][a] = float(double(v) - o); });
                 break;
             }
-            case RI: each([&](std::size_t k, double v) { cloud.intensity[k] = float(v); }); break;
+            case RI: each([&](std::size_t k, T v) { cloud.intensity[k] = float(v); }); break;
             case RNX:
             case RNY:
             case RNZ: {
                 const int a = p.role - RNX;
-                each([&](std::size_t k, double v) { cloud.normals[k][a] = float(v); });
+                each([&](std::size_t k, T v) { cloud.normals[k][a] = float(v); });
                 break;
             }
             case RR:
@@ -394,7 +367,7 @@ private:
             case RB: {
                 const int c = p.role - RR;
                 const double scale = m_.channelScale[c];
-                each([&](std::size_t k, double v) { cloud.rgb[k][std::size_t(c)] = toByte(v * scale); });
+                each([&](std::size_t k, T v) { cloud.rgb[k][std::size_t(c)] = toByte(double(v) * scale); });
                 break;
             }
             default: break;
@@ -428,87 +401,160 @@ private:
 
     static bool isSep(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == '\v' || c == '\f'; }
 
+    // PCD ascii goes through the two-thread block parse (core/io/ascii/LineBlocks.h). It is strict,
+    // as PCL is: the first malformed point line is an error. Blank lines are tolerated
+    // (hand-edited files); whatever follows the POINTS-th point is not read.
     Status ascii(Cloud& cloud) {
-        // Token index of each used field, and whether rgb is stored as integer bits.
-        std::size_t tokenOf[kScalarRoles + 1] = {};
-        std::size_t firstToken = 0;
-        std::vector<std::size_t> firstOfField(h_.fields.size());
-        for (std::size_t f = 0; f < h_.fields.size(); ++f) {
-            firstOfField[f] = firstToken;
-            firstToken += std::size_t(h_.fields[f].count);
-        }
-        for (int r = 0; r <= kScalarRoles; ++r) {
-            const int f = r < kScalarRoles ? m_.field[r] : m_.rgb;
-            tokenOf[r] = f >= 0 ? firstOfField[std::size_t(f)] : std::size_t(-1);
-        }
-        const bool rgbIsUnsigned = m_.rgb >= 0 && h_.fields[std::size_t(m_.rgb)].type != 'F';
         // Every point line holds at least one character per token plus a separator.
         const std::size_t avail = bytes_.size() - h_.dataOffset;
         if (h_.points && avail / h_.points < 2 * h_.tokensPerPoint - 1)
             return bad("line " + std::to_string(h_.dataLine), "DATA ascii: " + std::to_string(h_.points) + " points of " +
                                                                std::to_string(h_.tokensPerPoint) + " numbers cannot fit in the " +
                                                                std::to_string(avail) + " bytes that remain");
-        PointSink sink(h_, m_, cloud);
-        const char* p = bytes_.data() + h_.dataOffset;
+        // The role of each token on a line: a Role, kScalarRoles for packed rgb, -1 for unused.
+        tokenRole_.assign(h_.tokensPerPoint, -1);
+        std::size_t firstToken = 0;
+        for (std::size_t f = 0; f < h_.fields.size(); ++f) {
+            for (int r = 0; r <= kScalarRoles; ++r)
+                if ((r < kScalarRoles ? m_.field[r] == int(f) && usedRole(r) : m_.rgb == int(f))) tokenRole_[firstToken] = std::int8_t(r);
+            firstToken += std::size_t(h_.fields[f].count);
+        }
+        rgbIsUnsigned_ = m_.rgb >= 0 && h_.fields[std::size_t(m_.rgb)].type != 'F';
+        prepareSlots(cloud);
+
+        const char* begin = bytes_.data() + h_.dataOffset;
         const char* end = bytes_.data() + bytes_.size();
-        std::size_t line = h_.dataLine;
-        double v[kScalarRoles] = {};
-        const std::size_t n = std::size_t(h_.points);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!tick(i, std::size_t(p - bytes_.data()))) return cancelled();
-            // Blank lines between points are tolerated (hand-edited files).
-            for (;;) {
-                while (p < end && isSep(*p)) ++p;
-                if (p < end && *p == '\n') {
-                    ++p;
-                    ++line;
-                    continue;
+        std::size_t points = 0, lines = 0;
+        std::string error;
+        const bool complete = forEachLineBlock<AsciiStaging>(
+            begin, end, [this](const char* b, const char* e, AsciiStaging& st) { parseAscii(b, e, st); },
+            [&](const char*, const char* e, const AsciiStaging& st) {
+                const std::size_t n = std::size_t(h_.points);
+                const std::size_t take = std::min(st.points, n - points);
+                appendAscii(cloud, st, points, take);
+                if (!st.badWhat.empty() && points + st.badPoint < n) {
+                    error = "line " + std::to_string(h_.dataLine + lines + st.badLine) + "\n" + st.badWhat;
+                    return false;
                 }
-                break;
+                points += take;
+                lines += st.lines;
+                ctx_.report(double(e - bytes_.data()) / double(bytes_.size()));
+                return points < n && !ctx_.cancelled();
+            });
+        if (!error.empty()) {
+            const std::size_t cut = error.find('\n');
+            return bad(error.substr(0, cut), error.substr(cut + 1));
+        }
+        if (points < h_.points)
+            return bad("line " + std::to_string(h_.dataLine + lines),
+                       "file ends after " + std::to_string(points) + " of the " + std::to_string(h_.points) + " points");
+        if (!complete && ctx_.cancelled()) return cancelled();
+        return {};
+    }
+
+    void parseAscii(const char* p, const char* end, AsciiStaging& st) const {
+        const std::size_t tokens = h_.tokensPerPoint;
+        // A point line holds at least 2 * tokens - 1 bytes, and one more for its '\n' but the last.
+        const std::size_t cap = std::size_t(end - p) / (2 * tokens) + 1;
+        const bool hasI = m_.field[RI] >= 0, hasRgb = m_.rgb >= 0 || m_.channels(), hasN = m_.normals();
+        if (st.xyz.size() < 3 * cap) {
+            st.xyz.resize(3 * cap);
+            if (hasI) st.intensity.resize(cap);
+            if (hasRgb) st.rgb.resize(cap);
+            if (hasN) st.normals.resize(cap);
+        }
+        st.points = st.lines = 0;
+        st.badWhat.clear();
+        double v[kScalarRoles] = {};
+        while (p < end) {
+            while (p < end && isSep(*p)) ++p;
+            if (p < end && *p == '\n') {
+                ++p;
+                ++st.lines;
+                continue;
             }
-            if (p >= end)
-                return bad("line " + std::to_string(line), "file ends after " + std::to_string(i) + " of the " + std::to_string(n) + " points");
+            if (p >= end) break;
             std::uint32_t bits = 0;
             std::size_t tok = 0;
             while (p < end && *p != '\n') {
                 const char* t = p;
-                while (p < end && !isSep(*p) && *p != '\n') ++p;
-                const std::string_view token(t, std::size_t(p - t));
-                double d = 0;
-                if (tok == tokenOf[kScalarRoles]) {
-                    if (!rgbToken(token, rgbIsUnsigned, bits)) return badToken(line, token);
+                const int role = tok < tokens ? tokenRole_[tok] : -1;
+                bool ok;
+                if (role == kScalarRoles) {
+                    // Plain digits (what PCL writes) are the bits; anything else takes rgbToken.
+                    const char* q = p + (*p == '+');
+                    const char* const digits = q;
+                    std::uint64_t u = 0;
+                    while (q < end && q - digits < 10 && unsigned(*q - '0') < 10) u = u * 10 + unsigned(*q++ - '0');
+                    if (q > digits && (q == end || isSep(*q) || *q == '\n') && u <= 0xffffffffu) {
+                        bits = std::uint32_t(u);
+                        p = q;
+                        ok = true;
+                    } else {
+                        while (p < end && !isSep(*p) && *p != '\n') ++p;
+                        ok = rgbToken(std::string_view(t, std::size_t(p - t)), rgbIsUnsigned_, bits);
+                    }
                 } else {
-                    bool wanted = false;
-                    for (int r = 0; r < kScalarRoles; ++r)
-                        if (tok == tokenOf[r]) {
-                            if (!number(token, d)) return badToken(line, token);
-                            v[r] = d;
-                            wanted = true;
-                        }
-                    if (!wanted && !number(token, d)) return badToken(line, token);
+                    if (*p == '+') ++p;
+                    double d;
+                    auto [q, ec] = parseDecimal(p, end, d);
+                    ok = ec == std::errc() && q > p && (q == end || isSep(*q) || *q == '\n');
+                    p = q;
+                    if (role >= 0) v[role] = d;
+                }
+                if (!ok) {
+                    while (p < end && !isSep(*p) && *p != '\n') ++p;
+                    st.badWhat = "'" + std::string(std::string_view(t, std::size_t(p - t)).substr(0, 40)) + "' is not a number";
+                    st.badPoint = st.points;
+                    st.badLine = st.lines;
+                    return;
                 }
                 ++tok;
                 while (p < end && isSep(*p)) ++p;
             }
-            if (tok != h_.tokensPerPoint)
-                return bad("line " + std::to_string(line), "expected " + std::to_string(h_.tokensPerPoint) + " numbers (FIELDS x COUNT), got " +
-                                                             std::to_string(tok));
-            if (p < end) {
-                ++p;
-                ++line;
+            if (tok != tokens) {
+                st.badWhat = "expected " + std::to_string(tokens) + " numbers (FIELDS x COUNT), got " + std::to_string(tok);
+                st.badPoint = st.points;
+                st.badLine = st.lines;
+                return;
             }
-            sink.add(v, bits, i);
+            if (p < end) ++p;
+            const std::size_t k = st.points++;
+            ++st.lines;
+            st.xyz[3 * k] = v[RX];
+            st.xyz[3 * k + 1] = v[RY];
+            st.xyz[3 * k + 2] = v[RZ];
+            if (hasI) st.intensity[k] = float(v[RI]);
+            if (m_.channels())
+                st.rgb[k] = {toByte(v[RR] * m_.channelScale[0]), toByte(v[RG] * m_.channelScale[1]), toByte(v[RB] * m_.channelScale[2])};
+            else if (hasRgb)
+                st.rgb[k] = unpackRgb(bits);
+            if (hasN) st.normals[k] = Eigen::Vector3f(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
         }
-        dropped_ = sink.dropped();
-        return {};
     }
 
-    static bool number(std::string_view tok, double& out) { return TextScanner::toDouble(tok, out); }
+    // The first `take` points of a block into slots [at, at + take), in file order.
+    void appendAscii(Cloud& cloud, const AsciiStaging& st, std::size_t at, std::size_t take) {
+        for (std::size_t k = 0; k < take; ++k) {
+            Eigen::Vector3f& out = cloud.positions[at + k];
+            for (int a = 0; a < 3; ++a) {
+                const double d = st.xyz[3 * k + std::size_t(a)];
+                if (!axisOriginSet_[a] && std::isfinite(d)) noteAxisValue(a, d);
+                out[a] = float(d - axisOrigin_[a]);
+            }
+        }
+        if (cloud.hasIntensity()) std::copy_n(st.intensity.begin(), take, cloud.intensity.begin() + std::ptrdiff_t(at));
+        if (cloud.hasRgb()) std::copy_n(st.rgb.begin(), take, cloud.rgb.begin() + std::ptrdiff_t(at));
+        if (cloud.hasNormals()) std::copy_n(st.normals.begin(), take, cloud.normals.begin() + std::ptrdiff_t(at));
+    }
 
     // PCL >= 1.8 writes a float rgb field as its uint32 bits in decimal (opaque colours are NaN
     // floats); older writers printed the float. A token without '.', exponent or "nan" is the bits.
     static bool rgbToken(std::string_view tok, bool unsignedField, std::uint32_t& bits) {
-        const bool integer = tok.find_first_of(".eEnNiI") == std::string_view::npos;
+        // A plain loop: find_first_of calls memchr once per character, a fifth of an ascii load.
+        bool integer = true;
+        for (char c : tok)
+            if (c == '.' || c == 'e' || c == 'E' || c == 'n' || c == 'N' || c == 'i' || c == 'I') integer = false;
         if (unsignedField || integer) {
             std::uint64_t u = 0;
             if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
@@ -518,14 +564,10 @@ private:
             return true;
         }
         double d = 0;
-        if (!number(tok, d)) return false;
+        if (!TextScanner::toDouble(tok, d)) return false;
         const float f = float(d);
         std::memcpy(&bits, &f, 4);
         return true;
-    }
-
-    Error badToken(std::size_t line, std::string_view tok) const {
-        return bad("line " + std::to_string(line), "'" + std::string(tok.substr(0, 40)) + "' is not a number");
     }
 
     std::string_view bytes_;
@@ -536,6 +578,8 @@ private:
     std::size_t dropped_ = 0;
     double axisOrigin_[3] = {0, 0, 0};
     bool axisOriginSet_[3] = {false, false, false};
+    std::vector<std::int8_t> tokenRole_; // ascii
+    bool rgbIsUnsigned_ = false;         // ascii
 };
 
 Eigen::Isometry3d viewpointPose(const PcdHeader& h) {
