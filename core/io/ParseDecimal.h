@@ -1,11 +1,25 @@
 #pragma once
 // Private to core/io: the one decimal-to-double conversion of the text readers (ASCII tables, PCD
 // and PLY ascii, PTX, rig logs), locale-independent.
+#include <bit>
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <system_error>
 
 namespace scantag::io::detail {
+
+// Eight ASCII digits at once (SWAR, as fast_float does), for the long fractions scanners print
+// ("0.63656414"): the byte loop spent a third of a PCD ascii load on them. Little endian only.
+[[gnu::always_inline]] inline bool eightDigitsAt(const char* p, std::uint32_t& value) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    if ((((v & 0xF0F0F0F0F0F0F0F0u) | (((v + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) >> 4)) != 0x3333333333333333u)) return false;
+    v = (v & 0x0F0F0F0F0F0F0F0Fu) * 2561 >> 8;
+    v = (v & 0x00FF00FF00FF00FFu) * 6553601 >> 16;
+    value = std::uint32_t((v & 0x0000FFFF0000FFFFu) * 42949672960001u >> 32);
+    return true;
+}
 
 // std::from_chars(double), with a fast path for the plain decimals scanners write
 // ("-12.3456", "1.5e-3"): at most 19 significant digits and a decimal exponent within +-22, with the
@@ -33,6 +47,17 @@ namespace scantag::io::detail {
         ++p;
         if (digits == 0)
             while (p < end && *p == '0') { ++p; --exp10; any = true; }
+        if constexpr (std::endian::native == std::endian::little) {
+            // m < 10^11 before, so m * 10^8 + eight digits < 10^19 still fits.
+            std::uint32_t eight;
+            while (end - p >= 8 && digits <= 11 && eightDigitsAt(p, eight)) {
+                m = m * 100000000u + eight;
+                digits += 8;
+                exp10 -= 8;
+                p += 8;
+                any = true;
+            }
+        }
         while (p < end && unsigned(*p - '0') < 10) {
             m = m * 10 + unsigned(*p - '0');
             ++digits;
