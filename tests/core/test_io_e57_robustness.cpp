@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace scantag::testio {
 namespace {
@@ -391,6 +392,14 @@ TEST(E57Crc, MatchesReferenceAtEveryLengthAndAlignment) {
     for (std::size_t i = 0; i < sizeof buf; ++i) buf[i] = static_cast<unsigned char>(i * 37 + 11);
     for (std::size_t offset = 0; offset < 8; ++offset)
         for (std::size_t n = 0; n <= 64; ++n) ASSERT_EQ(io::e57::crc32c(buf + offset, n), reference(buf + offset, n)) << offset << " " << n;
+    // Long inputs take three lanes of 336 bytes joined by shift tables: page payloads, and lengths
+    // around each multiple of the 1008-byte stride.
+    std::vector<unsigned char> big(5000);
+    std::uint32_t x = 12345;
+    for (auto& b : big) b = static_cast<unsigned char>((x = x * 1103515245u + 12345u) >> 23);
+    for (std::size_t n : {1007u, 1008u, 1009u, 1015u, 1020u, 2016u, 2023u, 3024u, 4999u})
+        for (std::size_t offset : {0u, 3u})
+            ASSERT_EQ(io::e57::crc32c(big.data() + offset, n), reference(big.data() + offset, n)) << offset << " " << n;
 }
 
 } // namespace
