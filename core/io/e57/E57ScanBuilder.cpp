@@ -4,8 +4,13 @@
 #include "core/io/e57/E57RecordReader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <semaphore>
+#include <thread>
+#include <utility>
 
 namespace scantag::io::e57 {
 
@@ -25,14 +30,16 @@ int findField(const ScanDesc& d, std::string_view name) {
 // Linear map of [lo, hi] onto [0, scale]; `ok` false when no usable range is known.
 struct Mapping {
     bool ok = false;
-    double lo = 0, span = 1;
+    double lo = 0;
+    double perSpan = 1; // 1 / (hi - lo): a multiply per value, as a divide per channel and point
+                        // was a fifth of an E57 load
 };
 
 Mapping mappingFor(const Limits& limits, const Field& field) {
     if (limits.present && limits.maximum > limits.minimum && std::isfinite(limits.maximum - limits.minimum))
-        return {true, limits.minimum, limits.maximum - limits.minimum};
+        return {true, limits.minimum, 1.0 / (limits.maximum - limits.minimum)};
     double lo = 0, hi = 0;
-    if (field.declaredRange(lo, hi) && hi > lo && std::isfinite(hi - lo)) return {true, lo, hi - lo};
+    if (field.declaredRange(lo, hi) && hi > lo && std::isfinite(hi - lo)) return {true, lo, 1.0 / (hi - lo)};
     return {};
 }
 
@@ -42,6 +49,59 @@ std::uint8_t toByte(double v) {
     if (!(v > 0)) return 0;
     if (v >= 255) return 255;
     return std::uint8_t(v + 0.5);
+}
+
+// Decodes the records batch by batch on a worker thread, one batch ahead of use(cols, n, done),
+// which runs on the calling thread in record order; done is the fraction of the section decoded.
+// use returns false to stop (it sets `failure`); a decoding error stops too and lands in `failure`.
+// Returns whether every record was used.
+template <typename Use>
+bool forEachBatch(RecordReader& rr, const std::vector<bool>& wanted, Use&& use, std::optional<Error>& failure) {
+    struct Batch {
+        std::vector<std::vector<double>> cols;
+        std::size_t n = 0;
+        double done = 0;
+        std::optional<Error> error;
+        bool last = false;
+    };
+    Batch batch[2];
+    std::binary_semaphore empty[2]{std::binary_semaphore(1), std::binary_semaphore(1)};
+    std::binary_semaphore full[2]{std::binary_semaphore(0), std::binary_semaphore(0)};
+    std::atomic<bool> stop{false};
+    if (rr.recordsLeft() == 0) return true;
+    std::thread producer([&] {
+        for (std::size_t i = 0;; ++i) {
+            Batch& b = batch[i % 2];
+            empty[i % 2].acquire();
+            if (stop.load()) return;
+            auto got = rr.next(detail::kProgressStride, wanted, b.cols);
+            if (got) b.n = got.value();
+            else b.error = got.error();
+            b.done = rr.fractionDone();
+            b.last = !got || rr.recordsLeft() == 0;
+            full[i % 2].release();
+            if (b.last) return;
+        }
+    });
+    bool ok = true;
+    for (std::size_t i = 0;; ++i) {
+        Batch& b = batch[i % 2];
+        full[i % 2].acquire();
+        if (b.error) {
+            failure = std::move(b.error);
+            ok = false;
+        } else if (!use(std::as_const(b.cols), b.n, b.done)) {
+            ok = false;
+        }
+        const bool last = b.last;
+        // The producer is at most one batch ahead, so the slot freed here is the only one it can
+        // be waiting for; it sees `stop` once it has it.
+        if (!ok) stop.store(true);
+        empty[i % 2].release();
+        if (!ok || last) break;
+    }
+    producer.join();
+    return ok;
 }
 
 } // namespace
@@ -89,6 +149,7 @@ Result<Scan> buildScan(PagedFile& file, const ScanDesc& d, std::string scanName,
         colourMap[1] = mappingFor(d.green, d.fields[std::size_t(igreen)]);
         colourMap[2] = mappingFor(d.blue, d.fields[std::size_t(iblue)]);
     }
+    const double colourByte[3] = {255.0 * colourMap[0].perSpan, 255.0 * colourMap[1].perSpan, 255.0 * colourMap[2].perSpan};
 
     Cloud& cloud = scan.cloud;
     // plausibleRecords() is bounded by the section's bytes; the cap keeps a file of zero-bit
@@ -101,19 +162,25 @@ Result<Scan> buildScan(PagedFile& file, const ScanDesc& d, std::string scanName,
         colOf.reserve(expected);
     }
 
-    std::vector<std::vector<double>> cols;
     bool originChosen = false;
     std::size_t invalid = 0, nonFinite = 0, badIndex = 0;
     ctx.report(0.0);
-    while (rr.recordsLeft() > 0) {
-        if (ctx.cancelled()) return file.error({}, subject + ": cancelled", ErrorCode::Cancelled);
-        auto got = rr.next(detail::kProgressStride, wanted, cols);
-        if (!got) return got.error();
-        const std::size_t n = got.value();
+    // Unpacking the records (page checksums, bit streams) runs on a second thread, one batch ahead
+    // of the conversion below: the two stages cost about the same.
+    std::optional<Error> failure;
+    const bool complete = forEachBatch(rr, wanted, [&](const std::vector<std::vector<double>>& cols, std::size_t n, double done) {
+        if (ctx.cancelled()) {
+            failure = file.error({}, subject + ": cancelled", ErrorCode::Cancelled);
+            return false;
+        }
         const double* a = cols[std::size_t(cartesian ? ix : ir)].data();
         const double* b = cols[std::size_t(cartesian ? iy : iaz)].data();
         const double* c = cols[std::size_t(cartesian ? iz : iel)].data();
         const double* inv = iInvalid >= 0 ? cols[std::size_t(iInvalid)].data() : nullptr;
+        const double* in = hasI ? cols[std::size_t(ii)].data() : nullptr;
+        const double* colour[3] = {};
+        if (hasRgb)
+            for (int ch = 0; ch < 3; ++ch) colour[ch] = cols[std::size_t(ch == 0 ? ired : ch == 1 ? igreen : iblue)].data();
         for (std::size_t i = 0; i < n; ++i) {
             if (inv && inv[i] != 0) {
                 ++invalid;
@@ -151,23 +218,24 @@ Result<Scan> buildScan(PagedFile& file, const ScanDesc& d, std::string scanName,
             }
             cloud.positions.push_back(rel);
             if (hasI) {
-                const double v = cols[std::size_t(ii)][i];
-                cloud.intensity.push_back(intensityMap.ok ? unitClamp((v - intensityMap.lo) / intensityMap.span) : float(v));
+                const double v = in[i];
+                cloud.intensity.push_back(intensityMap.ok ? unitClamp((v - intensityMap.lo) * intensityMap.perSpan) : float(v));
             }
             if (hasRgb) {
                 Rgb8 px;
-                const int idx[3] = {ired, igreen, iblue};
                 for (int ch = 0; ch < 3; ++ch) {
-                    const double v = cols[std::size_t(idx[ch])][i];
-                    px[std::size_t(ch)] = toByte(colourMap[ch].ok ? (v - colourMap[ch].lo) / colourMap[ch].span * 255.0 : v);
+                    const double v = colour[ch][i];
+                    px[std::size_t(ch)] = toByte(colourMap[ch].ok ? (v - colourMap[ch].lo) * colourByte[ch] : v);
                 }
                 cloud.rgb.push_back(px);
             }
             if (hasN)
                 cloud.normals.emplace_back(float(cols[std::size_t(inx)][i]), float(cols[std::size_t(iny)][i]), float(cols[std::size_t(inz)][i]));
         }
-        ctx.report(rr.fractionDone());
-    }
+        ctx.report(done);
+        return true;
+    }, failure);
+    if (!complete) return *failure;
 
     if (hasI && !intensityMap.ok && !cloud.intensity.empty()) {
         const auto [lo, hi] = std::minmax_element(cloud.intensity.begin(), cloud.intensity.end());
