@@ -368,9 +368,11 @@ TEST(PcdSynthetic, CancelledBeforeStart) {
     stop.request_stop();
     TaskContext ctx;
     ctx.stop = stop.get_token();
-    auto r = parsePcdBytes(pcdBinary(fields, v, v.size(), 1), "c.pcd", ctx);
-    ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+    for (const std::string& bytes : {pcdBinary(fields, v, v.size(), 1), asciiOf(fields, v, v.size(), 1)}) {
+        auto r = parsePcdBytes(bytes, "c.pcd", ctx);
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().code, ErrorCode::Cancelled) << r.error().describe();
+    }
 }
 
 TEST(PcdSynthetic, ProgressReachesOne) {

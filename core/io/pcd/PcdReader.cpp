@@ -117,6 +117,7 @@ public:
     // Every encoding writes point i of the file into slot i (POINTS slots, after each decoder has
     // checked POINTS against the bytes present), then one pass drops the non-finite points.
     Status run(Cloud& cloud) {
+        if (ctx_.cancelled()) return cancelled();
         Status s;
         switch (h_.encoding) {
         case PcdEncoding::Ascii: s = ascii(cloud); break;
@@ -202,14 +203,19 @@ private:
         std::atomic<std::size_t> next{0};
         std::atomic<bool> stop{false};
         auto work = [&](bool caller) {
+            std::size_t taken = 0;
             for (std::size_t c = next++; c < chunks && !stop.load(std::memory_order_relaxed); c = next++) {
-                const std::size_t first = c * kChunk, count = std::min(kChunk, n - first);
-                for (const Plane& p : planes) scatter(cloud, p, data + p.begin + first * stride, stride, first, count);
-                if (caller && c % 8 == 0) {
+                // The caller reports and checks every eighth chunk it takes.
+                if (caller && taken++ % 8 == 0) {
                     // The other thread is at most a chunk or two behind this one.
                     ctx_.report(double(h_.dataOffset + (c > 2 ? c - 2 : 0) * kChunk * stride) / double(bytes_.size()));
-                    if (ctx_.cancelled()) stop.store(true);
+                    if (ctx_.cancelled()) {
+                        stop.store(true);
+                        break;
+                    }
                 }
+                const std::size_t first = c * kChunk, count = std::min(kChunk, n - first);
+                for (const Plane& p : planes) scatter(cloud, p, data + p.begin + first * stride, stride, first, count);
             }
         };
         if (chunks > 1 && std::thread::hardware_concurrency() >= 2) {
@@ -445,10 +451,10 @@ private:
             const std::size_t cut = error.find('\n');
             return bad(error.substr(0, cut), error.substr(cut + 1));
         }
+        if (!complete && points < h_.points && ctx_.cancelled()) return cancelled();
         if (points < h_.points)
             return bad("line " + std::to_string(h_.dataLine + lines),
                        "file ends after " + std::to_string(points) + " of the " + std::to_string(h_.points) + " points");
-        if (!complete && ctx_.cancelled()) return cancelled();
         return {};
     }
 
