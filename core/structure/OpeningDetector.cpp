@@ -185,6 +185,10 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
             const bool beyondRange = inner.empty();
             if (o.z0 <= p.doorFloorGapM) { o.kind = OpeningKind::Door; o.z0 = 0; o.seenZ0 = std::min(o.seenZ0, p.doorFloorGapM); }
             else o.kind = !beyondRange && median(inner) < p.holeMaxDepthM ? OpeningKind::Hole : OpeningKind::Window;
+            // An opening from floor to ceiling leaves no wall above it, yet the wall was found by its
+            // surface near the ceiling: what the label image shows as seen through from top to
+            // bottom is a wall the rays missed (a sparse scan, a rig off level), not an opening.
+            if (o.z0 <= p.doorFloorGapM && o.z1 >= 0.97 * wall.heightM) continue;
             // Two boxes grown into the same opening (a mullion, a curtain) are one.
             bool merged = false;
             for (Opening& prev : out.openings) {

@@ -27,8 +27,8 @@ bool refineFloorInside(const Cloud& cloud, const std::vector<Eigen::Vector3d>& s
 struct TopViewIsland {
     std::vector<Eigen::Vector2d> outline; // pixel-centre outline of the blob, world metres
 };
-Status detectWalls(const Cloud& cloud, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
-                   StructureResult& out, std::vector<TopViewIsland>& islands, const TaskContext& ctx);
+Status detectWalls(const MergedCloud& merged, const StructureParams& p, StructureResult& out, std::vector<TopViewIsland>& islands,
+                   const TaskContext& ctx);
 
 // Distance from p to the polygon's boundary, negative outside (polygon counter-clockwise).
 double signedDistanceInside(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);

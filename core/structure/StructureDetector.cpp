@@ -91,12 +91,12 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         // 3. Walls.
         t0 = Clock::now();
         std::vector<detail::TopViewIsland> islands;
-        if (auto st = detail::detectWalls(merged->cloud, merged->scanners, p, out, islands, ctx.sub(0.5, 0.7)); !st)
+        if (auto st = detail::detectWalls(*merged, p, out, islands, ctx.sub(0.5, 0.7)); !st)
             return st.error();
         if (detail::refineFloorInside(merged->cloud, merged->scanners, p, out)) {
             ctx.info("structure: floor moved after the walls were found; walls fitted again");
             islands.clear();
-            if (auto st = detail::detectWalls(merged->cloud, merged->scanners, p, out, islands, ctx.sub(0.5, 0.7)); !st)
+            if (auto st = detail::detectWalls(*merged, p, out, islands, ctx.sub(0.5, 0.7)); !st)
                 return st.error();
         }
         out.times.wallsS = since(t0);

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -97,6 +98,73 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     return true;
 }
 
+// The room as the space the scanners saw through: every return between floor and ceiling clears
+// the cells its line of sight crosses in plan, from each scanner that contributed it. Unlike the
+// band's walls, which must close by themselves, this needs no dense far wall: a sparse scan (PCL's
+// room_scan1 has 112 k points for a 10 x 4.6 m room) still clears the room up to wherever its rays
+// ended. Lines of sight through a door or window clear a narrow wedge beyond it; an opening of the
+// cleared region (0.5 m) cuts such wedges off where they are narrower than that.
+// A scan that saw only part of the way round (PCL's room scans see all of it, the pump room E57
+// of pye57 a quarter) cannot bound a room: then the result is empty and `why` says so.
+cv::Mat carvedRoom(const MergedCloud& m, const StructureResult& out, double cell, double bandM, const Eigen::Vector2d& o, int rows,
+                   int cols, const Eigen::AlignedBox2d& limit, std::string& why) {
+    const Cloud& c = m.cloud;
+    cv::Mat cleared(rows, cols, CV_8U, cv::Scalar(0));
+    constexpr int kSectors = 36;
+    std::vector<std::array<bool, kSectors>> seen(m.scanners.size());
+    std::vector<cv::Point> from;
+    for (const auto& s : m.scanners) from.emplace_back(int((s.x() - o.x()) / cell), int((s.y() - o.y()) / cell));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const Eigen::Vector3d q = c.pointD(i);
+        if (out.floor.heightAbove(q) < 0.1 || out.ceiling.heightAbove(q) > -0.04 || !limit.contains(q.head<2>())) continue;
+        const cv::Point to(int((q.x() - o.x()) / cell), int((q.y() - o.y()) / cell));
+        const std::uint32_t mask = i < m.scanMask.size() ? m.scanMask[i] : ~std::uint32_t(0);
+        for (std::size_t s = 0; s < from.size(); ++s) {
+            if (!(mask >> s & 1u)) continue;
+            const Eigen::Vector2d d = q.head<2>() - m.scanners[s].head<2>();
+            seen[s][std::size_t(std::clamp(int((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * kSectors), 0, kSectors - 1))] = true;
+            // Every cell of the line of sight but the one it ends in (the surface).
+            cv::LineIterator it(cleared, from[s], to, 8);
+            for (int k = 0; k + 1 < it.count; ++k, ++it) **it = 255;
+        }
+    }
+    int widest = 0;
+    for (const auto& sectors : seen) widest = std::max(widest, int(std::count(sectors.begin(), sectors.end(), true)));
+    if (widest * 10 < 300) {
+        why = "the scans see only " + std::to_string(widest * 10) + " degrees around the scanner (a partial scan), which bounds no room";
+        return {};
+    }
+    cv::morphologyEx(cleared, cleared, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    // What the band near the ceiling does show of the walls still bounds the room: above a door or
+    // a window the wall runs on, and cuts off the wedge seen through it.
+    cv::Mat wall(rows, cols, CV_8U, cv::Scalar(0));
+    const bool normals = c.normals.size() == c.positions.size();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const Eigen::Vector3d q = c.pointD(i);
+        const double below = -out.ceiling.heightAbove(q);
+        if (below < 0.04 || below > bandM || !limit.contains(q.head<2>()) || (normals && std::abs(c.normals[i].z()) >= kSteepNormalZ)) continue;
+        wall.at<std::uint8_t>(int((q.y() - o.y()) / cell), int((q.x() - o.x()) / cell)) = 255;
+    }
+    cv::morphologyEx(wall, wall, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    cleared &= ~wall;
+    const int open = std::max(3, int(std::lround(0.5 / cell)) | 1);
+    cv::morphologyEx(cleared, cleared, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {open, open}));
+    // Keep the parts that hold a scanner.
+    cv::Mat labels;
+    cv::connectedComponents(cleared, labels, 4);
+    cv::Mat room(rows, cols, CV_8U, cv::Scalar(0));
+    for (const auto& px : from)
+        if (px.x >= 0 && px.y >= 0 && px.x < cols && px.y < rows && labels.at<int>(px.y, px.x) > 0) room |= labels == labels.at<int>(px.y, px.x);
+    // Beams and lamp fittings inside the room show in the band too, as thin lines that notch the
+    // region; closing removes them (and with them columns thinner than 5 cells).
+    cv::morphologyEx(room, room, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    if (cv::countNonZero(room) * cell * cell < 1.0) {
+        why = "the space the scanners' lines of sight cleared around them is smaller than 1 m2";
+        return {};
+    }
+    return room;
+}
+
 } // namespace
 
 double signedDistanceInside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
@@ -114,8 +182,10 @@ double signedDistanceInside(const std::vector<Eigen::Vector2d>& poly, const Eige
     return inside ? best : -best;
 }
 
-Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners, const StructureParams& p,
-                   StructureResult& out, std::vector<TopViewIsland>& islands, const TaskContext& ctx) {
+Status detectWalls(const MergedCloud& merged, const StructureParams& p, StructureResult& out, std::vector<TopViewIsland>& islands,
+                   const TaskContext& ctx) {
+    const Cloud& c = merged.cloud;
+    const std::vector<Eigen::Vector3d>& scanners = merged.scanners;
     // The top view is tried at the configured cell first. A sparse or partial scan (few returns
     // per wall pixel in the band, gaps where nothing was seen) leaves the region around the
     // scanners open; then coarser cells, single returns and a wider closing bridge the gaps, and
@@ -206,6 +276,24 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
                      " m, band " + std::to_string(a.bandM) + " m below the ceiling)");
         break;
     }
+    if (interior.empty()) {
+        // Last, the space the lines of sight cleared (see carvedRoom), at the coarsest cell.
+        cell = 4 * cell0;
+        Eigen::AlignedBox2d bounds = box;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const Eigen::Vector3d q = c.pointD(i);
+            if (limit.contains(q.head<2>())) bounds.extend(q.head<2>());
+        }
+        o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
+        cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
+        rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+        if (cols <= kMaxImageSide && rows <= kMaxImageSide) {
+            std::string why;
+            interior = carvedRoom(merged, out, cell, std::max(band0, 0.4), o, rows, cols, limit, why);
+            if (!interior.empty()) ctx.info("structure: walls: " + openReason + "; the room is the space the scanners' lines of sight cleared instead");
+            else openReason += ", and " + why;
+        }
+    }
     if (interior.empty()) return makeError(ErrorCode::Degenerate, "structure: walls: " + openReason);
     auto toWorld = [&](double px, double py) { return Eigen::Vector2d(o.x() + (px + 0.5) * cell, o.y() + (py + 0.5) * cell); };
 
@@ -282,9 +370,36 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
         return std::abs(cosA) > std::cos(5.0 * M_PI / 180.0) && std::abs(la.c - (cosA > 0 ? 1 : -1) * lb.c) < 0.1;
     };
     std::vector<int> sides;
-    for (const Run& r : runs)
-        if (r.len >= minRun && (sides.empty() || !sameSide(sides.back(), r.line))) sides.push_back(r.line);
-    while (sides.size() > 1 && sameSide(sides.front(), sides.back())) sides.pop_back();
+    std::vector<std::size_t> sideLen;
+    for (const Run& r : runs) {
+        if (r.len < minRun) continue;
+        if (!sides.empty() && sameSide(sides.back(), r.line)) {
+            sideLen.back() += r.len;
+            continue;
+        }
+        sides.push_back(r.line);
+        sideLen.push_back(r.len);
+    }
+    while (sides.size() > 1 && sameSide(sides.front(), sides.back())) {
+        sideLen.front() += sideLen.back();
+        sides.pop_back();
+        sideLen.pop_back();
+    }
+    // Two parallel sides in a row have no corner: a step shorter than minRun between them (a
+    // notch in a sparse scan's region). The shorter one goes, until every corner exists.
+    auto parallel = [&](int a, int b) { return std::abs(lines[std::size_t(a)].n.dot(lines[std::size_t(b)].n)) > std::cos(5.0 * M_PI / 180.0); };
+    for (bool dropped = true; dropped && sides.size() >= 3;) {
+        dropped = false;
+        for (std::size_t i = 0; i < sides.size(); ++i) {
+            const std::size_t j = (i + 1) % sides.size();
+            if (!parallel(sides[i], sides[j])) continue;
+            const std::size_t gone = sideLen[i] < sideLen[j] ? i : j;
+            sides.erase(sides.begin() + std::ptrdiff_t(gone));
+            sideLen.erase(sideLen.begin() + std::ptrdiff_t(gone));
+            dropped = true;
+            break;
+        }
+    }
     if (sides.size() < 3) return makeError(ErrorCode::Degenerate, "structure: walls: the room boundary has fewer than 3 sides");
 
     // Corners of the coarse polygon, then a plane fit per side, then the final corners.
@@ -297,6 +412,35 @@ Status detectWalls(const Cloud& c, const std::vector<Eigen::Vector3d>& scanners,
         }
         return poly;
     };
+    // A side shorter than min_wall_length_m between its corners is a notch of the region (a sparse
+    // scan's), not a wall: it goes and its neighbours meet, or merge when they are one line.
+    auto eraseSide = [&](std::size_t i) {
+        sides.erase(sides.begin() + std::ptrdiff_t(i));
+        sideLen.erase(sideLen.begin() + std::ptrdiff_t(i));
+    };
+    while (sides.size() > 3) {
+        std::vector<Line2> ls;
+        for (int sd : sides) ls.push_back(lines[std::size_t(sd)]);
+        const auto poly = cornersOf(ls);
+        if (!poly) break;
+        std::size_t shortest = sides.size();
+        double shortestLen = p.minWallLengthM;
+        for (std::size_t i = 0; i < sides.size(); ++i)
+            if (const double len = ((*poly)[(i + 1) % sides.size()] - (*poly)[i]).norm(); len < shortestLen) {
+                shortest = i;
+                shortestLen = len;
+            }
+        if (shortest == sides.size()) break;
+        eraseSide(shortest);
+        const std::size_t a = (shortest + sides.size() - 1) % sides.size(), b = shortest % sides.size();
+        if (sameSide(sides[a], sides[b])) {
+            sideLen[a] += sideLen[b];
+            eraseSide(b);
+        } else if (parallel(sides[a], sides[b])) {
+            eraseSide(sideLen[a] < sideLen[b] ? a : b);
+        }
+    }
+    if (sides.size() < 3) return makeError(ErrorCode::Degenerate, "structure: walls: the room boundary has fewer than 3 sides");
     std::vector<Line2> sideLines;
     for (int s : sides) sideLines.push_back(lines[std::size_t(s)]);
     auto coarse = cornersOf(sideLines);
