@@ -96,14 +96,30 @@ std::uint8_t toByte(double v) {
     return std::uint8_t(v + 0.5);
 }
 
+// A buffer that is not value-initialised: a staging sized for the most points a block could hold
+// (two bytes a number) only becomes resident where points land, about a fifth of it. Zeroed
+// vectors took 3 MB per thread, 0.6 B/pt over the goal at 10 M points.
+template <typename T>
+struct Scratch {
+    std::unique_ptr<T[]> data;
+    std::size_t size = 0;
+    void ensure(std::size_t n) {
+        if (n <= size) return;
+        data.reset(new T[n]);
+        size = n;
+    }
+    T& operator[](std::size_t i) { return data[i]; }
+    const T& operator[](std::size_t i) const { return data[i]; }
+};
+
 // One block of PCD ascii lines, parsed by either thread before it joins the cloud in file order.
 // Positions stay double here: the origin is taken from the first finite value of each axis in file
 // order, which only the in-order append knows.
 struct AsciiStaging {
-    std::vector<double> xyz;
-    std::vector<float> intensity;
-    std::vector<Rgb8> rgb;
-    std::vector<Eigen::Vector3f> normals;
+    Scratch<double> xyz;
+    Scratch<float> intensity;
+    Scratch<Rgb8> rgb;
+    Scratch<Eigen::Vector3f> normals;
     std::size_t points = 0, lines = 0;
     std::size_t badPoint = 0, badLine = 0; // points and lines before the first bad line
     std::string badWhat;                   // empty: the block is clean
@@ -463,12 +479,10 @@ private:
         // A point line holds at least 2 * tokens - 1 bytes, and one more for its '\n' but the last.
         const std::size_t cap = std::size_t(end - p) / (2 * tokens) + 1;
         const bool hasI = m_.field[RI] >= 0, hasRgb = m_.rgb >= 0 || m_.channels(), hasN = m_.normals();
-        if (st.xyz.size() < 3 * cap) {
-            st.xyz.resize(3 * cap);
-            if (hasI) st.intensity.resize(cap);
-            if (hasRgb) st.rgb.resize(cap);
-            if (hasN) st.normals.resize(cap);
-        }
+        st.xyz.ensure(3 * cap);
+        if (hasI) st.intensity.ensure(cap);
+        if (hasRgb) st.rgb.ensure(cap);
+        if (hasN) st.normals.ensure(cap);
         st.points = st.lines = 0;
         st.badWhat.clear();
         double v[kScalarRoles] = {};
@@ -549,9 +563,9 @@ private:
                 out[a] = float(d - axisOrigin_[a]);
             }
         }
-        if (cloud.hasIntensity()) std::copy_n(st.intensity.begin(), take, cloud.intensity.begin() + std::ptrdiff_t(at));
-        if (cloud.hasRgb()) std::copy_n(st.rgb.begin(), take, cloud.rgb.begin() + std::ptrdiff_t(at));
-        if (cloud.hasNormals()) std::copy_n(st.normals.begin(), take, cloud.normals.begin() + std::ptrdiff_t(at));
+        if (cloud.hasIntensity()) std::copy_n(st.intensity.data.get(), take, cloud.intensity.begin() + std::ptrdiff_t(at));
+        if (cloud.hasRgb()) std::copy_n(st.rgb.data.get(), take, cloud.rgb.begin() + std::ptrdiff_t(at));
+        if (cloud.hasNormals()) std::copy_n(st.normals.data.get(), take, cloud.normals.begin() + std::ptrdiff_t(at));
     }
 
     // PCL >= 1.8 writes a float rgb field as its uint32 bits in decimal (opaque colours are NaN
