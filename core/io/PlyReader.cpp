@@ -1,4 +1,5 @@
-// PLY reader: ASCII and both binary encodings, any scalar type for any property.
+// PLY reader: ASCII and both binary encodings, any scalar type for any property. The vertices of an
+// unorganised binary file (fixed-size records) are decoded by two threads.
 // The whole file is in memory; binary records are decoded with memcpy (no alignment or aliasing
 // assumptions), ASCII numbers with std::from_chars. Elements other than the vertices are walked
 // (not just skipped by offset) because list properties make their size data-dependent, and a file
@@ -8,10 +9,12 @@
 #include "core/io/TextScanner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 namespace scantag::io {
 
@@ -148,6 +151,88 @@ public:
         return true;
     }
 
+    // Fixed-size records of an unorganised cloud: two threads decode chunks of them, taken in
+    // file order, straight into the cloud's slots; the non-finite ones leave in one pass after.
+    // load[r] reads role r from a record at off[r] (null when absent). False when cancelled.
+    bool addRecords(const char* first, std::size_t rec, std::size_t count, const std::array<Loader, kRoleCount>& load,
+                    const std::array<std::size_t, kRoleCount>& off, const TaskContext& ctx, std::size_t fileSize, std::size_t at) {
+        auto decode = [&](const char* recp, double* v) {
+            for (int r = 0; r < kRoleCount; ++r)
+                if (load[r]) v[r] = load[r](recp + off[r]);
+        };
+        if (ctx.cancelled()) return false; // the worker might take every chunk before the caller checks
+        if (!originFixed_) {
+            double v[kRoleCount] = {};
+            for (std::size_t i = 0; i < count && !originFixed_; ++i) {
+                decode(first + i * rec, v);
+                if (const Eigen::Vector3d p(v[RX], v[RY], v[RZ]); p.allFinite()) {
+                    cloud_.origin = chooseOrigin(p);
+                    originFixed_ = true;
+                }
+            }
+        }
+        const std::size_t base = cloud_.positions.size();
+        cloud_.positions.resize(base + count);
+        if (hasI_) cloud_.intensity.resize(base + count);
+        if (hasRgb_) cloud_.rgb.resize(base + count);
+        if (hasN_) cloud_.normals.resize(base + count);
+        constexpr std::size_t kChunk = 8192;
+        const std::size_t chunks = (count + kChunk - 1) / kChunk;
+        std::atomic<std::size_t> next{0};
+        std::atomic<bool> stop{false};
+        auto work = [&](bool caller) {
+            double v[kRoleCount] = {};
+            std::size_t taken = 0;
+            for (std::size_t c = next++; c < chunks && !stop.load(std::memory_order_relaxed); c = next++) {
+                if (caller && taken++ % 8 == 0) {
+                    // The other thread is at most a chunk or two behind this one.
+                    ctx.report(double(at + (c > 2 ? c - 2 : 0) * kChunk * rec) / double(fileSize));
+                    if (ctx.cancelled()) {
+                        stop.store(true);
+                        break;
+                    }
+                }
+                const std::size_t end = std::min(count, (c + 1) * kChunk);
+                for (std::size_t i = c * kChunk; i < end; ++i) {
+                    decode(first + i * rec, v);
+                    const std::size_t k = base + i;
+                    const Eigen::Vector3d p(v[RX], v[RY], v[RZ]);
+                    cloud_.positions[k] = relative_ ? Eigen::Vector3f(p.cast<float>()) : Eigen::Vector3f((p - cloud_.origin).cast<float>());
+                    if (hasI_) cloud_.intensity[k] = float(v[RI]);
+                    if (hasRgb_) cloud_.rgb[k] = {toByte(v[RR], rgbScale_[0]), toByte(v[RG], rgbScale_[1]), toByte(v[RB], rgbScale_[2])};
+                    if (hasN_) cloud_.normals[k] = Eigen::Vector3f(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
+                }
+            }
+        };
+        if (chunks > 1 && std::thread::hardware_concurrency() >= 2) {
+            std::thread worker(work, false);
+            work(true);
+            worker.join();
+        } else {
+            work(true);
+        }
+        if (stop.load()) return false;
+        // NaN positions mark "no return" in several writers; beyond float range after the origin
+        // offset is no point either.
+        std::size_t k = base;
+        for (std::size_t i = base; i < base + count; ++i) {
+            if (!cloud_.positions[i].allFinite()) continue;
+            if (k != i) {
+                cloud_.positions[k] = cloud_.positions[i];
+                if (hasI_) cloud_.intensity[k] = cloud_.intensity[i];
+                if (hasRgb_) cloud_.rgb[k] = cloud_.rgb[i];
+                if (hasN_) cloud_.normals[k] = cloud_.normals[i];
+            }
+            ++k;
+        }
+        dropped_ += base + count - k;
+        cloud_.positions.resize(k);
+        if (hasI_) cloud_.intensity.resize(k);
+        if (hasRgb_) cloud_.rgb.resize(k);
+        if (hasN_) cloud_.normals.resize(k);
+        return true;
+    }
+
     const std::string& message() const { return message_; }
     std::size_t dropped() const { return dropped_; }
 
@@ -228,6 +313,11 @@ struct Walk {
                     for (std::size_t k = 1; k < e.props.size(); ++k) propOff[k] = propOff[k - 1] + itemBytes[k - 1];
                     for (int r = 0; r < kRoleCount; ++r)
                         if (propOfRole[r] >= 0) roleOff[r] = propOff[std::size_t(propOfRole[r])];
+                    if (!header.grid) {
+                        if (!sink.addRecords(data + pos, rec, std::size_t(e.count), roleLoad, roleOff, ctx, size, pos)) return cancelled();
+                        pos += e.count * rec;
+                        continue;
+                    }
                     for (std::uint64_t i = 0; i < e.count; ++i) {
                         const char* recp = data + pos + i * rec;
                         for (int r = 0; r < kRoleCount; ++r)

@@ -3,6 +3,8 @@
 #include "test_io_common.h"
 
 #include <cstring>
+#include <limits>
+#include <stop_token>
 
 using namespace scantag;
 using namespace scantag::testio;
@@ -175,6 +177,51 @@ TEST(PlyReader, BigEndianEveryTypeAndAListInsideTheVertexElement) {
     auto listErr = io::readScanFile(file);
     ASSERT_FALSE(listErr.ok());
     EXPECT_NE(listErr.error().message.find("list 'extra' claims 250 items"), std::string::npos) << listErr.error().message;
+}
+
+// Enough vertices for many chunks, so both decoding threads work: every finite vertex comes out in
+// file order with its attributes, NaN vertices leave, far coordinates keep the first point's origin,
+// big endian is swapped, and a load cancelled before it starts is cancelled.
+TEST(PlyReader, ManyVerticesDecodedInFileOrderOnTwoThreads) {
+    const std::size_t n = 60000;
+    std::string b = "ply\nformat binary_big_endian 1.0\nelement vertex " + std::to_string(n) +
+                    "\nproperty double x\nproperty double y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+                    "property uchar blue\nproperty float intensity\nend_header\n";
+    auto x = [](std::size_t i) { return 650000.0 + double(i) * 0.001; };
+    for (std::size_t i = 0; i < n; ++i) {
+        putBe(b, i % 7 == 3 ? std::numeric_limits<double>::quiet_NaN() : x(i));
+        putBe(b, 5200000.0 - double(i % 100));
+        putBe(b, float(i % 5));
+        putBe(b, std::uint8_t(i % 256));
+        putBe(b, std::uint8_t(255 - i % 256));
+        putBe(b, std::uint8_t(i % 13));
+        putBe(b, float(i % 50) / 50.0f);
+    }
+    const auto file = tmpPath("many.ply");
+    writeBytes(file, b);
+    auto r = io::readScanFile(file);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Cloud& c = r->scans[0].cloud;
+    ASSERT_EQ(c.size(), n - (n + 3) / 7);
+    EXPECT_EQ(c.origin, Eigen::Vector3d(650000, 5200000, 0));
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i % 7 == 3) continue;
+        const Eigen::Vector3d p = c.pointD(k);
+        ASSERT_NEAR(p.x(), x(i), 1e-4) << i;
+        ASSERT_NEAR(p.y(), 5200000.0 - double(i % 100), 1e-4) << i;
+        ASSERT_EQ(p.z(), double(i % 5)) << i;
+        ASSERT_EQ(c.rgb[k], (Rgb8{std::uint8_t(i % 256), std::uint8_t(255 - i % 256), std::uint8_t(i % 13)})) << i;
+        ASSERT_EQ(c.intensity[k], float(i % 50) / 50.0f) << i;
+        ++k;
+    }
+    std::stop_source stop;
+    stop.request_stop();
+    TaskContext ctx;
+    ctx.stop = stop.get_token();
+    auto cancelled = io::readScanFile(file, ctx);
+    ASSERT_FALSE(cancelled.ok());
+    EXPECT_EQ(cancelled.error().code, ErrorCode::Cancelled);
 }
 
 TEST(PlyReader, AsciiWithCommentsListsAndNonFiniteVertices) {
