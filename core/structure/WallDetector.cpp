@@ -2,7 +2,8 @@
 // furniture, doors and windows, so every wall shows as an unbroken line even behind a wardrobe
 // or over an open door), the room as the free region reached from the scanners, its boundary,
 // Hough lines on that boundary, corners from adjacent lines, then a least-squares vertical plane
-// per side from the points near it.
+// per side from the points near it. A scan too sparse for the band to close (real scans of a few
+// hundred thousand points) gets the room as the space its lines of sight cleared instead.
 #include "core/structure/Stages.h"
 
 #include <opencv2/imgproc.hpp>
