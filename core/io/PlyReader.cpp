@@ -6,15 +6,14 @@
 // whose faces are cut short is a damaged file we should say so about.
 #include "core/io/IoSupport.h"
 #include "core/io/PlyFormat.h"
+#include "core/io/RecordChunks.h"
 #include "core/io/TextScanner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <thread>
 
 namespace scantag::io {
 
@@ -151,8 +150,8 @@ public:
         return true;
     }
 
-    // Fixed-size records of an unorganised cloud: two threads decode chunks of them, taken in
-    // file order, straight into the cloud's slots; the non-finite ones leave in one pass after.
+    // Fixed-size records of an unorganised cloud, decoded by two threads (core/io/RecordChunks.h)
+    // straight into the cloud's slots; the non-finite ones leave in one pass after.
     // load[r] reads role r from a record at off[r] (null when absent). False when cancelled.
     bool addRecords(const char* first, std::size_t rec, std::size_t count, const std::array<Loader, kRoleCount>& load,
                     const std::array<std::size_t, kRoleCount>& off, const TaskContext& ctx, std::size_t fileSize, std::size_t at) {
@@ -160,7 +159,6 @@ public:
             for (int r = 0; r < kRoleCount; ++r)
                 if (load[r]) v[r] = load[r](recp + off[r]);
         };
-        if (ctx.cancelled()) return false; // the worker might take every chunk before the caller checks
         if (!originFixed_) {
             double v[kRoleCount] = {};
             for (std::size_t i = 0; i < count && !originFixed_; ++i) {
@@ -176,42 +174,19 @@ public:
         if (hasI_) cloud_.intensity.resize(base + count);
         if (hasRgb_) cloud_.rgb.resize(base + count);
         if (hasN_) cloud_.normals.resize(base + count);
-        constexpr std::size_t kChunk = 8192;
-        const std::size_t chunks = (count + kChunk - 1) / kChunk;
-        std::atomic<std::size_t> next{0};
-        std::atomic<bool> stop{false};
-        auto work = [&](bool caller) {
+        const bool complete = forEachRecordChunk(count, rec, at, fileSize, ctx, [&](std::size_t from, std::size_t n) {
             double v[kRoleCount] = {};
-            std::size_t taken = 0;
-            for (std::size_t c = next++; c < chunks && !stop.load(std::memory_order_relaxed); c = next++) {
-                if (caller && taken++ % 8 == 0) {
-                    // The other thread is at most a chunk or two behind this one.
-                    ctx.report(double(at + (c > 2 ? c - 2 : 0) * kChunk * rec) / double(fileSize));
-                    if (ctx.cancelled()) {
-                        stop.store(true);
-                        break;
-                    }
-                }
-                const std::size_t end = std::min(count, (c + 1) * kChunk);
-                for (std::size_t i = c * kChunk; i < end; ++i) {
-                    decode(first + i * rec, v);
-                    const std::size_t k = base + i;
-                    const Eigen::Vector3d p(v[RX], v[RY], v[RZ]);
-                    cloud_.positions[k] = relative_ ? Eigen::Vector3f(p.cast<float>()) : Eigen::Vector3f((p - cloud_.origin).cast<float>());
-                    if (hasI_) cloud_.intensity[k] = float(v[RI]);
-                    if (hasRgb_) cloud_.rgb[k] = {toByte(v[RR], rgbScale_[0]), toByte(v[RG], rgbScale_[1]), toByte(v[RB], rgbScale_[2])};
-                    if (hasN_) cloud_.normals[k] = Eigen::Vector3f(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
-                }
+            for (std::size_t i = from; i < from + n; ++i) {
+                decode(first + i * rec, v);
+                const std::size_t k = base + i;
+                const Eigen::Vector3d p(v[RX], v[RY], v[RZ]);
+                cloud_.positions[k] = relative_ ? Eigen::Vector3f(p.cast<float>()) : Eigen::Vector3f((p - cloud_.origin).cast<float>());
+                if (hasI_) cloud_.intensity[k] = float(v[RI]);
+                if (hasRgb_) cloud_.rgb[k] = {toByte(v[RR], rgbScale_[0]), toByte(v[RG], rgbScale_[1]), toByte(v[RB], rgbScale_[2])};
+                if (hasN_) cloud_.normals[k] = Eigen::Vector3f(float(v[RNX]), float(v[RNY]), float(v[RNZ]));
             }
-        };
-        if (chunks > 1 && std::thread::hardware_concurrency() >= 2) {
-            std::thread worker(work, false);
-            work(true);
-            worker.join();
-        } else {
-            work(true);
-        }
-        if (stop.load()) return false;
+        });
+        if (!complete) return false;
         // NaN positions mark "no return" in several writers; beyond float range after the origin
         // offset is no point either.
         std::size_t k = base;

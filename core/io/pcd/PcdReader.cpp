@@ -6,18 +6,17 @@
 #include "core/io/PcdIO.h"
 
 #include "core/io/IoSupport.h"
+#include "core/io/RecordChunks.h"
 #include "core/io/TextScanner.h"
 #include "core/io/ascii/LineBlocks.h"
 #include "core/io/pcd/Lzf.h"
 #include "core/io/pcd/PcdHeader.h"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <thread>
 
 namespace scantag::io {
 
@@ -197,9 +196,8 @@ private:
         return planes;
     }
 
-    // Records are fixed size, so two threads decode them in chunks taken in file order (both move
-    // front to back together, as the progress hint assumes). A chunk of records is small enough
-    // to stay in cache while each field's loop walks it.
+    // Records are fixed size, so two threads decode them (core/io/RecordChunks.h), each field of a
+    // chunk by its own typed loop.
     Status binary(Cloud& cloud) {
         const std::size_t avail = bytes_.size() - h_.dataOffset;
         if (h_.points && avail / h_.points < h_.recordBytes)
@@ -214,35 +212,10 @@ private:
         for (const Plane& p : planes)
             if (p.role >= RX && p.role <= RZ) setAxisOrigin(p, data + p.begin, stride, n);
 
-        constexpr std::size_t kChunk = 8192;
-        const std::size_t chunks = (n + kChunk - 1) / kChunk;
-        std::atomic<std::size_t> next{0};
-        std::atomic<bool> stop{false};
-        auto work = [&](bool caller) {
-            std::size_t taken = 0;
-            for (std::size_t c = next++; c < chunks && !stop.load(std::memory_order_relaxed); c = next++) {
-                // The caller reports and checks every eighth chunk it takes.
-                if (caller && taken++ % 8 == 0) {
-                    // The other thread is at most a chunk or two behind this one.
-                    ctx_.report(double(h_.dataOffset + (c > 2 ? c - 2 : 0) * kChunk * stride) / double(bytes_.size()));
-                    if (ctx_.cancelled()) {
-                        stop.store(true);
-                        break;
-                    }
-                }
-                const std::size_t first = c * kChunk, count = std::min(kChunk, n - first);
-                for (const Plane& p : planes) scatter(cloud, p, data + p.begin + first * stride, stride, first, count);
-            }
-        };
-        if (chunks > 1 && std::thread::hardware_concurrency() >= 2) {
-            std::thread worker(work, false);
-            work(true);
-            worker.join();
-        } else {
-            work(true);
-        }
-        if (stop.load()) return cancelled();
-        return {};
+        const bool complete = forEachRecordChunk(n, stride, h_.dataOffset, bytes_.size(), ctx_, [&](std::size_t first, std::size_t count) {
+            for (const Plane& p : planes) scatter(cloud, p, data + p.begin + first * stride, stride, first, count);
+        });
+        return complete ? Status{} : Status(cancelled());
     }
 
     // The first finite value of an axis, in file order, picks that axis's origin offset (the
