@@ -65,6 +65,28 @@ Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& first) {
     return Eigen::Vector3d(std::round(first.x()), std::round(first.y()), std::round(first.z()));
 }
 
+std::size_t dropNonFinitePoints(Cloud& cloud, std::size_t from, std::int32_t* slotToPoint) {
+    const std::size_t n = cloud.positions.size();
+    const bool hasI = cloud.hasIntensity(), hasRgb = cloud.hasRgb(), hasN = cloud.hasNormals();
+    std::size_t k = from;
+    for (std::size_t i = from; i < n; ++i) {
+        if (!cloud.positions[i].allFinite()) continue;
+        if (k != i) {
+            cloud.positions[k] = cloud.positions[i];
+            if (hasI) cloud.intensity[k] = cloud.intensity[i];
+            if (hasRgb) cloud.rgb[k] = cloud.rgb[i];
+            if (hasN) cloud.normals[k] = cloud.normals[i];
+        }
+        if (slotToPoint) slotToPoint[i - from] = std::int32_t(k);
+        ++k;
+    }
+    cloud.positions.resize(k);
+    if (hasI) cloud.intensity.resize(k);
+    if (hasRgb) cloud.rgb.resize(k);
+    if (hasN) cloud.normals.resize(k);
+    return n - k;
+}
+
 void appendShortest(std::string& out, double v) {
     // Plain digits for the coordinate-like range (headers stay readable: "500000", not "5e+05"),
     // exponent form outside it; both are the shortest text that reads back to exactly v.

@@ -80,6 +80,12 @@ Result<ReadOutcome> parsePtx(std::string_view bytes, const std::filesystem::path
 // lose sub-millimetre precision.
 Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& first);
 
+// Points [from, size()) whose position is not finite (no return, or past float range from the
+// origin) leave the cloud; the others move down over the gaps, in order, with their attributes.
+// With slotToPoint, entry i - from receives the new index of point i when it stays (the others are
+// left as they are). Returns how many left. For readers that decode point i into slot i.
+std::size_t dropNonFinitePoints(Cloud& cloud, std::size_t from, std::int32_t* slotToPoint = nullptr);
+
 // Shortest text that parses back to exactly the same value (std::to_chars, locale-free).
 void appendShortest(std::string& out, double v);
 void appendShortest(std::string& out, float v);

@@ -189,22 +189,7 @@ public:
         if (!complete) return false;
         // NaN positions mark "no return" in several writers; beyond float range after the origin
         // offset is no point either.
-        std::size_t k = base;
-        for (std::size_t i = base; i < base + count; ++i) {
-            if (!cloud_.positions[i].allFinite()) continue;
-            if (k != i) {
-                cloud_.positions[k] = cloud_.positions[i];
-                if (hasI_) cloud_.intensity[k] = cloud_.intensity[i];
-                if (hasRgb_) cloud_.rgb[k] = cloud_.rgb[i];
-                if (hasN_) cloud_.normals[k] = cloud_.normals[i];
-            }
-            ++k;
-        }
-        dropped_ += base + count - k;
-        cloud_.positions.resize(k);
-        if (hasI_) cloud_.intensity.resize(k);
-        if (hasRgb_) cloud_.rgb.resize(k);
-        if (hasN_) cloud_.normals.resize(k);
+        dropped_ += dropNonFinitePoints(cloud_, base);
         return true;
     }
 

@@ -141,7 +141,8 @@ public:
         }
         if (!s) return s;
         cloud.origin = Eigen::Vector3d(axisOrigin_[0], axisOrigin_[1], axisOrigin_[2]);
-        dropNonFinite(cloud);
+        // Slot i is file point i, which is grid cell i of an organised cloud.
+        dropped_ = dropNonFinitePoints(cloud, 0, cloud.isOrganised() ? cloud.grid.cellToPoint.data() : nullptr);
         if (dropped_ && !cloud.isOrganised())
             ctx_.warn(std::string(kPcdReader) + ": " + file_.filename().string() + ": " + std::to_string(dropped_) + " of " +
                       std::to_string(h_.points) + " points have a non-finite x, y or z and were dropped");
@@ -368,30 +369,6 @@ private:
             default: break;
             }
         });
-    }
-
-    // Points whose x, y or z is not finite (in the file, or past float range from the origin)
-    // leave the cloud; the others move down over the gaps, and grid cells learn their index.
-    void dropNonFinite(Cloud& cloud) {
-        const std::size_t n = cloud.positions.size();
-        const bool organised = cloud.isOrganised();
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!cloud.positions[i].allFinite()) continue;
-            if (k != i) {
-                cloud.positions[k] = cloud.positions[i];
-                if (cloud.hasIntensity()) cloud.intensity[k] = cloud.intensity[i];
-                if (cloud.hasRgb()) cloud.rgb[k] = cloud.rgb[i];
-                if (cloud.hasNormals()) cloud.normals[k] = cloud.normals[i];
-            }
-            if (organised) cloud.grid.cellToPoint[i] = std::int32_t(k);
-            ++k;
-        }
-        dropped_ = n - k;
-        cloud.positions.resize(k);
-        if (cloud.hasIntensity()) cloud.intensity.resize(k);
-        if (cloud.hasRgb()) cloud.rgb.resize(k);
-        if (cloud.hasNormals()) cloud.normals.resize(k);
     }
 
     static bool isSep(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == '\v' || c == '\f'; }
