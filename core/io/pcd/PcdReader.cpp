@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 namespace scantag::io {
 
@@ -397,7 +398,7 @@ private:
         const char* begin = bytes_.data() + h_.dataOffset;
         const char* end = bytes_.data() + bytes_.size();
         std::size_t points = 0, lines = 0;
-        std::string error;
+        std::optional<Error> failure;
         const bool complete = forEachLineBlock<AsciiStaging>(
             begin, end, [this](const char* b, const char* e, AsciiStaging& st) { parseAscii(b, e, st); },
             [&](const char*, const char* e, const AsciiStaging& st) {
@@ -405,7 +406,7 @@ private:
                 const std::size_t take = std::min(st.points, n - points);
                 appendAscii(cloud, st, points, take);
                 if (!st.badWhat.empty() && points + st.badPoint < n) {
-                    error = "line " + std::to_string(h_.dataLine + lines + st.badLine) + "\n" + st.badWhat;
+                    failure = bad("line " + std::to_string(h_.dataLine + lines + st.badLine), st.badWhat);
                     return false;
                 }
                 points += take;
@@ -413,10 +414,7 @@ private:
                 ctx_.report(double(e - bytes_.data()) / double(bytes_.size()));
                 return points < n && !ctx_.cancelled();
             });
-        if (!error.empty()) {
-            const std::size_t cut = error.find('\n');
-            return bad(error.substr(0, cut), error.substr(cut + 1));
-        }
+        if (failure) return *failure;
         if (!complete && points < h_.points && ctx_.cancelled()) return cancelled();
         if (points < h_.points)
             return bad("line " + std::to_string(h_.dataLine + lines),
