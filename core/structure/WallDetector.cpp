@@ -22,6 +22,17 @@ namespace {
 constexpr int kMaxImageSide = 6000;
 constexpr double kSteepNormalZ = 0.5; // |n.z| below this: a surface steeper than 60 degrees
 
+// Point i (at q) is in the top view's band: from 4 cm to bandM below the fitted ceiling plane,
+// which need not be level, within the image limit, and on a steep surface when normals are known.
+// A real ceiling is not flat to the centimetre (PCL's room_scan1 sags into the band over metres),
+// and would fill the band.
+bool inWallBand(const Cloud& c, std::size_t i, const Eigen::Vector3d& q, const HorizontalPlane& ceiling, double bandM,
+                const Eigen::AlignedBox2d& limit) {
+    const double below = -ceiling.heightAbove(q);
+    return below >= 0.04 && below <= bandM && limit.contains(q.head<2>()) &&
+           (c.normals.size() != c.positions.size() || std::abs(c.normals[i].z()) < kSteepNormalZ);
+}
+
 struct Line2 {
     Eigen::Vector2d n; // unit normal
     double c = 0;      // n.p + c = 0
@@ -139,11 +150,9 @@ cv::Mat carvedRoom(const MergedCloud& m, const StructureResult& out, double cell
     // What the band near the ceiling does show of the walls still bounds the room: above a door or
     // a window the wall runs on, and cuts off the wedge seen through it.
     cv::Mat wall(rows, cols, CV_8U, cv::Scalar(0));
-    const bool normals = c.normals.size() == c.positions.size();
     for (std::size_t i = 0; i < c.size(); ++i) {
         const Eigen::Vector3d q = c.pointD(i);
-        const double below = -out.ceiling.heightAbove(q);
-        if (below < 0.04 || below > bandM || !limit.contains(q.head<2>()) || (normals && std::abs(c.normals[i].z()) >= kSteepNormalZ)) continue;
+        if (!inWallBand(c, i, q, out.ceiling, bandM, limit)) continue;
         wall.at<std::uint8_t>(int((q.y() - o.y()) / cell), int((q.x() - o.x()) / cell)) = 255;
     }
     cv::morphologyEx(wall, wall, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
@@ -211,15 +220,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     for (std::size_t at = 0; at < std::size(attempts); ++at) {
         const Attempt& a = attempts[at];
         cell = a.cell;
-        // The band follows the fitted ceiling plane, which need not be level, and keeps only
-        // points on steep surfaces when normals are known: a real ceiling is not flat to the
-        // centimetre (PCL's room_scan1 sags into the band over metres), and would fill it.
-        const bool normals = c.normals.size() == c.positions.size();
-        auto inBand = [&](std::size_t i, const Eigen::Vector3d& q) {
-            const double below = -out.ceiling.heightAbove(q);
-            return below >= 0.04 && below <= a.bandM && limit.contains(q.head<2>()) &&
-                   (!normals || std::abs(c.normals[i].z()) < kSteepNormalZ);
-        };
+        auto inBand = [&](std::size_t i, const Eigen::Vector3d& q) { return inWallBand(c, i, q, out.ceiling, a.bandM, limit); };
         Eigen::AlignedBox2d bounds;
         for (std::size_t i = 0; i < c.size(); ++i) {
             const Eigen::Vector3d q = c.pointD(i);
