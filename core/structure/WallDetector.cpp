@@ -217,6 +217,12 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     int cols = 0, rows = 0;
     cv::Mat interior;
     std::string openReason;
+    // The image over `bounds` at the current cell, with a margin of 4 cells.
+    auto frame = [&](const Eigen::AlignedBox2d& bounds) {
+        o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
+        cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
+        rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+    };
     for (std::size_t at = 0; at < std::size(attempts); ++at) {
         const Attempt& a = attempts[at];
         cell = a.cell;
@@ -229,9 +235,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         }
         if (bounds.isEmpty()) return makeError(ErrorCode::Degenerate, "structure: walls: no points below the ceiling");
         bounds.extend(box);
-        o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
-        cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
-        rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+        frame(bounds);
         if (cols > kMaxImageSide || rows > kMaxImageSide) {
             openReason = "the top view would be " + std::to_string(cols) + " x " + std::to_string(rows) + " pixels; raise top_view_cell_m";
             continue;
@@ -286,9 +290,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
             const Eigen::Vector3d q = c.pointD(i);
             if (limit.contains(q.head<2>())) bounds.extend(q.head<2>());
         }
-        o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
-        cols = int(std::ceil((bounds.max().x() - o.x()) / cell)) + 4;
-        rows = int(std::ceil((bounds.max().y() - o.y()) / cell)) + 4;
+        frame(bounds);
         if (cols <= kMaxImageSide && rows <= kMaxImageSide) {
             std::string why;
             interior = carvedRoom(merged, out, cell, std::max(band0, 0.4), o, rows, cols, limit, why);
@@ -387,6 +389,10 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         sides.pop_back();
         sideLen.pop_back();
     }
+    auto eraseSide = [&](std::size_t i) {
+        sides.erase(sides.begin() + std::ptrdiff_t(i));
+        sideLen.erase(sideLen.begin() + std::ptrdiff_t(i));
+    };
     // Two parallel sides in a row have no corner: a step shorter than minRun between them (a
     // notch in a sparse scan's region). The shorter one goes, until every corner exists.
     auto parallel = [&](int a, int b) { return std::abs(lines[std::size_t(a)].n.dot(lines[std::size_t(b)].n)) > std::cos(5.0 * M_PI / 180.0); };
@@ -395,9 +401,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         for (std::size_t i = 0; i < sides.size(); ++i) {
             const std::size_t j = (i + 1) % sides.size();
             if (!parallel(sides[i], sides[j])) continue;
-            const std::size_t gone = sideLen[i] < sideLen[j] ? i : j;
-            sides.erase(sides.begin() + std::ptrdiff_t(gone));
-            sideLen.erase(sideLen.begin() + std::ptrdiff_t(gone));
+            eraseSide(sideLen[i] < sideLen[j] ? i : j);
             dropped = true;
             break;
         }
@@ -416,10 +420,6 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     };
     // A side shorter than min_wall_length_m between its corners is a notch of the region (a sparse
     // scan's), not a wall: it goes and its neighbours meet, or merge when they are one line.
-    auto eraseSide = [&](std::size_t i) {
-        sides.erase(sides.begin() + std::ptrdiff_t(i));
-        sideLen.erase(sideLen.begin() + std::ptrdiff_t(i));
-    };
     while (sides.size() > 3) {
         std::vector<Line2> ls;
         for (int sd : sides) ls.push_back(lines[std::size_t(sd)]);
