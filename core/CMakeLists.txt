@@ -34,6 +34,7 @@ set(core_sim_sources
   sim/RayCaster.cpp
   sim/RoomFurnisher.cpp
   sim/RoomShellBuilder.cpp
+  sim/MoldingBuilder.cpp
   sim/ScanSimulator.cpp
   sim/ScannerPlacement.cpp
   sim/SceneGenerator.cpp

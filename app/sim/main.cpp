@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     int scans = 3;
     double stepDeg = 0.2, noiseMm = 3.0, pickNoiseMm = 2.0;
-    bool noFurniture = false, quiet = false;
+    bool noFurniture = false, moldings = false, quiet = false;
     std::string rig = "none";
     app.add_option("--out", outDir, "Output folder (created if missing)")->required();
     app.add_option("--seed", seed, "Scene seed; the same seed gives identical output");
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     app.add_option("--pick-noise-mm", pickNoiseMm, "Target pick noise sigma in millimetres")->check(CLI::Range(0.0, 100.0));
     app.add_option("--formats", formats, "Scan file formats, comma separated: ptx, ply");
     app.add_flag("--no-furniture", noFurniture, "Empty room: walls, openings, targets only");
+    app.add_flag("--moldings", moldings, "Add skirting boards, a crown molding (most rooms) and architraves");
     app.add_flag("--quiet", quiet, "No progress on stderr");
     app.add_option("--rig", rig, "Also write raw 2D-LiDAR rig logs (rig_rotating.csv, rig_trolley.csv)")
         ->check(CLI::IsMember({"none", "rotating", "trolley", "both"}));
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
     sceneOptions.layout = sim::parseLayout(layoutText).value(); // already checked by CLI11
     sceneOptions.scannerCount = scans;
     sceneOptions.furnished = !noFurniture;
+    sceneOptions.moldings = moldings;
     auto scene = sim::makeScene(sceneOptions);
     if (!scene) return fail(scene.error());
 

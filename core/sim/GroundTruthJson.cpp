@@ -26,6 +26,7 @@ std::string groundTruthJson(const SceneSpec& s, const ScanOptions& scanOptions) 
         {"scanner_count", s.options.scannerCount},
         {"furnished", s.options.furnished},
         {"target_count", s.options.targetCount},
+        {"moldings", s.options.moldings},
         {"step_deg", scanOptions.stepDeg},
         {"range_noise_m", scanOptions.rangeNoiseM},
         {"max_range_m", scanOptions.maxRangeM},
@@ -74,6 +75,21 @@ std::string groundTruthJson(const SceneSpec& s, const ScanOptions& scanOptions) 
                             {"sill_height", o.sillM},
                             {"colour", detail::hexColour(o.colour)}});
     j["openings"] = openings;
+
+    json moldings = json::array();
+    for (const auto& m : s.moldings)
+        moldings.push_back({{"id", m.id},
+                            {"tag", m.tag},
+                            {"kind", m.kind},
+                            {"wall", m.wall},
+                            {"opening", m.opening.empty() ? json(nullptr) : json(m.opening)},
+                            {"u_m", json::array({m.u0, m.u1})},
+                            {"z_m", json::array({m.z0, m.z1})},
+                            {"profile_m", m.profileM},
+                            {"depth_m", m.depthM},
+                            {"length_m", m.lengthM},
+                            {"colour", detail::hexColour(m.colour)}});
+    j["moldings"] = moldings;
 
     json furniture = json::array();
     for (const auto& f : s.furniture) {

@@ -32,6 +32,7 @@ enum class SurfaceRole : std::uint8_t {
     TargetMount,
     Corridor,
     Outdoor,
+    Molding,
 };
 
 std::string_view toString(SurfaceRole role);

@@ -23,6 +23,7 @@ std::string_view toString(SurfaceRole role) {
     case SurfaceRole::TargetMount: return "target_mount";
     case SurfaceRole::Corridor: return "corridor";
     case SurfaceRole::Outdoor: return "outdoor";
+    case SurfaceRole::Molding: return "molding";
     }
     return "unknown";
 }

@@ -43,6 +43,8 @@ struct SceneDraft {
 
 // Walls, openings, floor, ceiling, corridor and outdoor scene.
 void buildShell(SceneDraft& draft);
+// Skirting, crown and architraves (options.moldings), after the shell so they can frame openings.
+void addMoldings(SceneDraft& draft);
 // Scanner set-ups, before the furniture so a crowded room still leaves them floor space.
 Status placeScanners(SceneDraft& draft);
 // Posters, curtain, furniture and clutter (skipped pieces when options.furnished is false).

@@ -38,6 +38,7 @@ Result<SceneSpec> makeScene(const SceneOptions& options) {
                                                          std::to_string(options.targetCount) + " is outside 4..8");
     detail::SceneDraft draft(options);
     detail::buildShell(draft);
+    if (options.moldings) detail::addMoldings(draft);
     if (Status st = detail::placeScanners(draft); !st) return st.error();
     if (Status st = detail::furnish(draft); !st) return st.error();
     if (Status st = detail::placeTargets(draft); !st) return st.error();

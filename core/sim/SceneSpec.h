@@ -22,14 +22,17 @@ struct SceneOptions {
     int scannerCount = 3;          // 2..4
     bool furnished = true;         // false: walls, openings, targets and scanners only
     int targetCount = 5;           // 4..8; the first four are placed where every scanner sees them
+    // Skirting boards, crown moldings and architraves. Drawn from a random source of their own, so
+    // a scene with moldings is the same scene as without, plus the moldings.
+    bool moldings = false;
 };
 
 // One tag as it would be read from the RFID reader; rssi etc. are simulated from the reader
 // carried on the nearest scanner set-up.
 struct TagRecord {
     std::string epc;               // 24 hex digits, SGTIN-96
-    std::string element;           // wall, floor, ceiling, opening, column, table, wardrobe, chair, sofa
-    std::string kind;              // door|window|hole (opening), cylinder|square (column), chair, sofa
+    std::string element;           // wall, floor, ceiling, opening, molding, column, table, wardrobe, chair, sofa
+    std::string kind;              // door|window|hole (opening), door|window|wall (molding), cylinder|square (column), chair, sofa
     double lengthM = -1, widthM = -1, heightM = -1, depthM = -1; // negative: does not apply
     double areaM2 = -1, volumeM3 = -1, legLengthM = -1, legSeparationM = -1;
     int openings = -1;
@@ -63,6 +66,21 @@ struct OpeningSpec {
     double offsetM = 0;            // centre of the opening along the wall from its start
     Eigen::Vector3d centre;        // centre of the opening rectangle on the wall's room-facing plane
     double widthM = 0, heightM = 0, sillM = 0;
+    Rgb8 colour{0, 0, 0};
+    std::string tag;
+};
+
+// A strip standing proud of a wall: skirting (along the floor), crown (along the ceiling) or
+// architrave (framing an opening). A straight run is one box; an architrave is its sides' boxes.
+struct MoldingSpec {
+    std::string id;                // M1..
+    std::string kind;              // skirting|crown|architrave
+    std::string wall;              // W id
+    std::string opening;           // O id an architrave frames, empty otherwise
+    double u0 = 0, u1 = 0, z0 = 0, z1 = 0; // outer rectangle on the wall: along it from its start, above the floor
+    double profileM = 0;           // skirting / crown height; architrave face width
+    double depthM = 0;             // proud of the wall's room-facing plane
+    double lengthM = 0;            // run along the centre line (all sides of an architrave)
     Rgb8 colour{0, 0, 0};
     std::string tag;
 };
@@ -111,6 +129,7 @@ struct SceneSpec {
     std::vector<Eigen::Vector2d> roomPolygon; // inner polygon, counter-clockwise
     std::vector<WallSpec> walls;
     std::vector<OpeningSpec> openings;
+    std::vector<MoldingSpec> moldings;
     std::vector<FurnitureSpec> furniture;
     std::vector<DecorSpec> decor;
     std::vector<TargetSpec> targets;

@@ -110,6 +110,24 @@ void assignTags(SceneDraft& d) {
         }
         f.tag = add(t);
     }
+    // Moldings last, so a scene's other tags keep their serials with moldings on or off.
+    for (MoldingSpec& m : s.moldings) {
+        std::size_t wi = 0;
+        while (wi + 1 < s.walls.size() && s.walls[wi].id != m.wall) ++wi;
+        TagRecord t;
+        t.element = "molding";
+        t.kind = "wall";
+        for (const OpeningSpec& o : s.openings)
+            if (o.id == m.opening) t.kind = std::string(toString(o.type));
+        t.lengthM = m.lengthM;
+        t.widthM = m.profileM;
+        t.depthM = m.depthM;
+        t.colour = m.colour;
+        t.position = d.onWall(wi, 0.5 * (m.u0 + m.u1), m.kind == "architrave" ? m.z1 - 0.5 * m.profileM : 0.5 * (m.z0 + m.z1),
+                              m.depthM);
+        t.label = m.id;
+        m.tag = add(t);
+    }
 }
 
 } // namespace scantag::sim::detail

@@ -115,3 +115,50 @@ TEST(SimScene, EmptyRoomHasNoFurniture) {
     EXPECT_GE(s.targets.size(), 4u);
     EXPECT_FALSE(s.openings.empty());
 }
+
+TEST(SimScene, MoldingsAddOnlyMoldingsAndTheirTags) {
+    for (RoomLayout layout : {RoomLayout::Rectangular, RoomLayout::LShaped, RoomLayout::Skewed}) {
+        SceneOptions o;
+        o.seed = 11;
+        o.layout = layout;
+        const SceneSpec plain = sceneOrDie(o);
+        o.moldings = true;
+        const SceneSpec framed = sceneOrDie(o);
+        // Everything else is the same scene: walls, openings, furniture, targets, scanners, and the
+        // tags of the other elements with their serials.
+        ASSERT_EQ(plain.walls.size(), framed.walls.size());
+        ASSERT_EQ(plain.openings.size(), framed.openings.size());
+        ASSERT_EQ(plain.furniture.size(), framed.furniture.size());
+        for (std::size_t i = 0; i < plain.furniture.size(); ++i)
+            EXPECT_EQ(plain.furniture[i].centre, framed.furniture[i].centre) << plain.furniture[i].id;
+        for (std::size_t i = 0; i < plain.scanners.size(); ++i)
+            EXPECT_TRUE(plain.scanners[i].worldFromScan.isApprox(framed.scanners[i].worldFromScan));
+        ASSERT_EQ(framed.tags.size(), plain.tags.size() + framed.moldings.size());
+        for (std::size_t i = 0; i < plain.tags.size(); ++i) EXPECT_EQ(plain.tags[i].epc, framed.tags[i].epc);
+        EXPECT_TRUE(plain.moldings.empty());
+        // Every wall has skirting, every door an architrave that the skirting stops at.
+        std::set<std::string> skirted, framedOpenings;
+        for (const auto& m : framed.moldings) {
+            EXPECT_GT(m.depthM, 0.01) << m.id;
+            EXPECT_LT(m.depthM, 0.025) << m.id;
+            EXPECT_GT(m.u1, m.u0) << m.id;
+            EXPECT_GT(m.z1, m.z0) << m.id;
+            EXPECT_FALSE(m.tag.empty()) << m.id;
+            if (m.kind == "skirting") skirted.insert(m.wall);
+            if (m.kind == "architrave") framedOpenings.insert(m.opening);
+        }
+        EXPECT_EQ(skirted.size(), framed.walls.size());
+        for (const auto& op : framed.openings) {
+            if (op.type != OpeningType::Door) continue;
+            EXPECT_TRUE(framedOpenings.count(op.id)) << op.id;
+            for (const auto& m : framed.moldings)
+                if (m.kind == "skirting" && m.wall == op.wall)
+                    EXPECT_TRUE(m.u1 <= op.offsetM - 0.5 * op.widthM - 0.05 || m.u0 >= op.offsetM + 0.5 * op.widthM + 0.05)
+                        << m.id << " runs into door " << op.id;
+        }
+        const std::string csv = tagsCsv(framed);
+        EXPECT_NE(csv.find(",molding,wall,"), std::string::npos);
+        EXPECT_NE(csv.find(",molding,door,"), std::string::npos);
+        EXPECT_NE(groundTruthJson(framed, ScanOptions{}).find("\"moldings\""), std::string::npos);
+    }
+}
