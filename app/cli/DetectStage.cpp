@@ -40,11 +40,10 @@ int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>&
     }
     char line[256];
     std::snprintf(line, sizeof line,
-                  "structure: floor %.3f m, ceiling %.3f m, %zu walls, %zu openings, %zu columns; tags %zu matched, %zu unmatched; "
-                  "%.2f s\n",
-                  res->floor.z, res->ceiling.z, res->walls.size(), res->openings.size(), res->columns.size(), matched, unmatched,
-                  res->times.preprocessS + res->times.floorCeilingS + res->times.wallsS + res->times.labellingS +
-                      res->times.openingsS + res->times.columnsS + res->times.tagsS);
+                  "structure: floor %.3f m, ceiling %.3f m, %zu walls, %zu openings, %zu moldings, %zu columns; tags %zu matched, "
+                  "%zu unmatched; %.2f s\n",
+                  res->floor.z, res->ceiling.z, res->walls.size(), res->openings.size(), res->moldings.size(), res->columns.size(),
+                  matched, unmatched, res->times.totalS());
     std::cout << line;
     return 0;
 }

@@ -15,6 +15,7 @@ StructureSection sectionOf(const StructureResult& r) {
     s.walls = r.walls;
     for (auto& w : s.walls) w.labels = {};
     s.openings = r.openings;
+    s.moldings = r.moldings;
     s.columns = r.columns;
     s.tags = r.tags;
     static const char* names[] = {"free", "floor", "ceiling", "wall", "column", "outside"};
@@ -92,6 +93,12 @@ json structureToJson(const StructureSection& s) {
                             {"seen_u_m", json::array({o.seenU0, o.seenU1})}, {"seen_z_m", json::array({o.seenZ0, o.seenZ1})},
                             {"firm", {{"left", o.firmLeft}, {"right", o.firmRight}, {"bottom", o.firmBottom}, {"top", o.firmTop}}},
                             {"depth_behind_m", o.depthBehindM}, {"tag", tagOrNull(o.tag)}});
+    json moldings = json::array();
+    for (const Molding& m : s.moldings)
+        moldings.push_back({{"id", m.id}, {"kind", std::string(toString(m.kind))}, {"wall", m.wall},
+                            {"opening", m.opening.empty() ? json(nullptr) : json(m.opening)}, {"u_m", json::array({m.u0, m.u1})},
+                            {"z_m", json::array({m.z0, m.z1})}, {"profile_m", m.profileM}, {"depth_m", m.depthM},
+                            {"length_m", m.lengthM}, {"hidden_m", m.hiddenM}, {"tag", tagOrNull(m.tag)}});
     json columns = json::array();
     for (const Column& c : s.columns)
         columns.push_back({{"id", c.id}, {"kind", std::string(toString(c.kind))}, {"center", vec(c.centre)}, {"size_m", c.sizeM},
@@ -103,7 +110,7 @@ json structureToJson(const StructureSection& s) {
     json use = json::object();
     for (const auto& [k, v] : s.pointUse) use[k] = v;
     return {{"floor", plane(s.floor)}, {"ceiling", plane(s.ceiling)}, {"polygon", polygon}, {"walls", walls},
-            {"openings", openings}, {"columns", columns}, {"tags", tags}, {"point_use", use}};
+            {"openings", openings}, {"moldings", moldings}, {"columns", columns}, {"tags", tags}, {"point_use", use}};
 }
 
 StructureSection structureFromJson(const json& j, const std::string& who, std::vector<Error>& problems) {
@@ -176,6 +183,26 @@ StructureSection structureFromJson(const json& j, const std::string& who, std::v
         o.seenU0 = su[0]; o.seenU1 = su[1]; o.seenZ0 = sz[0]; o.seenZ1 = sz[1];
         o.tag = str(e, "tag", false);
         s.openings.push_back(o);
+    });
+    each("moldings", [&](const json& e) {
+        Molding m;
+        m.id = str(e, "id");
+        const std::string kind = str(e, "kind");
+        if (kind == "skirting") m.kind = MoldingKind::Skirting;
+        else if (kind == "crown") m.kind = MoldingKind::Crown;
+        else if (kind == "architrave") m.kind = MoldingKind::Architrave;
+        else throw Bad{"\"kind\" is \"" + kind + "\", expected skirting, crown or architrave"};
+        m.wall = str(e, "wall");
+        m.opening = str(e, "opening", false);
+        const Eigen::Vector2d u = vecN<2>(e, "u_m"), z = vecN<2>(e, "z_m");
+        if (!(u[1] > u[0]) || !(z[1] > z[0])) throw Bad{"\"u_m\" and \"z_m\" must each rise"};
+        m.u0 = u[0]; m.u1 = u[1]; m.z0 = z[0]; m.z1 = z[1];
+        m.profileM = num(e, "profile_m");
+        m.depthM = num(e, "depth_m");
+        m.lengthM = e.contains("length_m") ? num(e, "length_m") : m.u1 - m.u0;
+        if (e.contains("hidden_m")) m.hiddenM = num(e, "hidden_m");
+        m.tag = str(e, "tag", false);
+        s.moldings.push_back(m);
     });
     each("columns", [&](const json& e) {
         Column c;

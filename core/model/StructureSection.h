@@ -15,6 +15,7 @@ struct StructureSection {
     std::vector<Eigen::Vector2d> polygon;
     std::vector<structure::Wall> walls;           // labels left empty
     std::vector<structure::Opening> openings;
+    std::vector<structure::Molding> moldings;
     std::vector<structure::Column> columns;
     std::vector<structure::TagOutcome> tags;
     std::map<std::string, std::string> labelImages; // wall id -> PNG path relative to model.json

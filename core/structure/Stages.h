@@ -49,8 +49,16 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
 Status detectColumns(const Cloud& cloud, const std::vector<TopViewIsland>& islands, const StructureParams& p,
                      StructureResult& out);
 
-// Stage 6: RFID refinement (see TagRefinement.cpp for the matching rules).
+// Stage 5b: skirting boards, crown moldings and architraves, as strips standing proud of the wall
+// plane beside the floor, the ceiling and each opening, measured on the scans' full-resolution
+// points (after the openings took their tags, so an architrave is looked for around the tagged
+// rectangle).
+Status detectMoldings(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx);
+
+// Stage 6: RFID refinement (see TagRefinement.cpp for the matching rules). Walls, openings,
+// columns, floor and ceiling; moldings come after, as they are measured from the refined openings.
 void refineWithTags(std::span<const rfid::TagRecord> tags, const StructureParams& p, StructureResult& out);
+void refineMoldingsWithTags(std::span<const rfid::TagRecord> tags, const StructureParams& p, StructureResult& out);
 
 // Stage 7: per-point use of the merged cloud.
 void markUsedPoints(const StructureParams& p, StructureResult& out, int threads);

@@ -117,10 +117,17 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         out.times.columnsS = since(t0);
         ctx.report(0.95);
 
-        // 6. Tags. 7. Point use.
+        // 6. Tags, then the moldings measured from the refined openings and their own tags.
+        // 7. Point use (molding points lie within the walls' band and count as wall).
         t0 = Clock::now();
         detail::refineWithTags(tags, p, out);
         out.times.tagsS = since(t0);
+        t0 = Clock::now();
+        if (auto st = detail::detectMoldings(scans, p, out, ctx); !st) return st.error();
+        out.times.moldingsS = since(t0);
+        t0 = Clock::now();
+        detail::refineMoldingsWithTags(tags, p, out);
+        out.times.tagsS += since(t0);
         out.cloud = std::move(merged->cloud);
         detail::markUsedPoints(p, out, p.threads);
         ctx.report(1.0);

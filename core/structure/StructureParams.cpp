@@ -22,6 +22,13 @@ ParameterSet structureParameters() {
         P::real("door_floor_gap_m", "Door floor gap", "m", 0.1, 0.0, 0.5, "An opening starting this close to the floor is a door"),
         P::real("hole_max_depth_m", "Hole depth", "m", 4.0, 0.2, 50.0,
                 "A sill opening that looks into space closer than this is a hole (interior), otherwise a window"),
+        P::boolean("detect_moldings", "Detect moldings", true, "Skirting boards, crown moldings and architraves around openings"),
+        P::real("molding_min_depth_m", "Molding minimum depth", "m", 0.006, 0.002, 0.03,
+                "A molding stands at least this far proud of the wall; posters and paint stay below it"),
+        P::real("molding_max_depth_m", "Molding maximum depth", "m", 0.025, 0.01, 0.15,
+                "Deepest molding looked for; raise it for deep crowns (furniture close to a wall then comes into view)"),
+        P::real("molding_max_profile_m", "Molding maximum profile", "m", 0.25, 0.05, 0.6,
+                "Widest skirting, crown or architrave face looked for beside the floor, the ceiling and each opening"),
         P::real("column_min_size_m", "Column minimum size", "m", 0.1, 0.02, 2.0),
         P::real("column_max_size_m", "Column maximum size", "m", 1.2, 0.1, 5.0),
         P::real("tag_tolerance_m", "Tag tolerance", "m", 0.06, 0.005, 0.5, "A tag matches when each dimension is this close"),
@@ -46,6 +53,10 @@ StructureParams StructureParams::from(const ParameterSet& s) {
     p.minOpeningSizeM = s.getDouble("min_opening_size_m");
     p.doorFloorGapM = s.getDouble("door_floor_gap_m");
     p.holeMaxDepthM = s.getDouble("hole_max_depth_m");
+    p.detectMoldings = s.getBool("detect_moldings");
+    p.moldingMinDepthM = s.getDouble("molding_min_depth_m");
+    p.moldingMaxDepthM = s.getDouble("molding_max_depth_m");
+    p.moldingMaxProfileM = s.getDouble("molding_max_profile_m");
     p.columnMinSizeM = s.getDouble("column_min_size_m");
     p.columnMaxSizeM = s.getDouble("column_max_size_m");
     p.tagToleranceM = s.getDouble("tag_tolerance_m");

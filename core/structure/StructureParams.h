@@ -24,6 +24,10 @@ struct StructureParams {
     double minOpeningSizeM = 0.3;
     double doorFloorGapM = 0.1;
     double holeMaxDepthM = 4.0;      // seen-through depth below which a sill opening is a hole
+    bool detectMoldings = true;
+    double moldingMinDepthM = 0.006;  // proud of the wall by at least this (a poster is ~1 mm)
+    double moldingMaxDepthM = 0.025;  // and at most this (points further out are not looked at)
+    double moldingMaxProfileM = 0.25; // widest skirting, crown or architrave face looked for
     double columnMinSizeM = 0.1, columnMaxSizeM = 1.2;
     double tagToleranceM = 0.06;
     int threads = 2;

@@ -17,6 +17,15 @@ std::string_view toString(OpeningKind k) {
     return "?";
 }
 
+std::string_view toString(MoldingKind k) {
+    switch (k) {
+    case MoldingKind::Skirting: return "skirting";
+    case MoldingKind::Crown: return "crown";
+    case MoldingKind::Architrave: return "architrave";
+    }
+    return "?";
+}
+
 std::string_view toString(ColumnKind k) { return k == ColumnKind::Cylinder ? "cylinder" : "square"; }
 
 } // namespace scantag::structure

@@ -1,7 +1,7 @@
 #pragma once
 // What structure detection finds in a room (Valero et al. 2012, §5.1; Adan & Huber 2011):
-// floor, ceiling, walls with their occupancy label images, openings and free-standing columns,
-// plus what the RFID tags confirmed or changed. World frame, metres, z up. Plain values.
+// floor, ceiling, walls with their occupancy label images, openings, moldings and free-standing
+// columns, plus what the RFID tags confirmed or changed. World frame, metres, z up. Plain values.
 #include "core/geometry/Cloud.h"
 
 #include <Eigen/Core>
@@ -75,6 +75,28 @@ struct Opening {
     std::string tag;
 };
 
+// A molding is a strip standing proud of a wall: a skirting board along the floor, a crown molding
+// along the ceiling, or an architrave framing an opening (Valero et al. 2011, ref. [29] of 000).
+enum class MoldingKind { Skirting, Crown, Architrave };
+std::string_view toString(MoldingKind k); // "skirting", "crown", "architrave"
+
+struct Molding {
+    std::string id;                   // M1..
+    MoldingKind kind = MoldingKind::Skirting;
+    std::string wall;                 // Wall::id
+    std::string opening;              // Opening::id an architrave frames, empty otherwise
+    // Outer rectangle on the wall, in the wall's (u, z above floor) frame. An architrave's inner
+    // edge is the opening's rectangle.
+    double u0 = 0, u1 = 0, z0 = 0, z1 = 0;
+    double profileM = 0;              // skirting / crown: height; architrave: face width
+    double depthM = 0;                // how far it stands proud of the wall plane
+    double lengthM = 0;               // run along its centre line (all sides of an architrave)
+    // Of lengthM, how much was not seen at the run's ends (hidden behind furniture, assumed to go
+    // on to the corner or the next opening): the true length lies in [lengthM - hiddenM, lengthM].
+    double hiddenM = 0;
+    std::string tag;
+};
+
 enum class ColumnKind { Cylinder, Square };
 std::string_view toString(ColumnKind k); // "cylinder", "square"
 
@@ -91,7 +113,7 @@ struct Column {
 // One line per element and tag: what the tags confirmed, changed or could not place.
 struct TagOutcome {
     std::string epc;
-    std::string element;              // "wall", "opening", "column", "floor", "ceiling"
+    std::string element;              // "wall", "opening", "molding", "column", "floor", "ceiling"
     std::string matched;              // element id, empty when unmatched
     std::string status;               // "matched", "unmatched", "count-mismatch", "ignored"
     std::string change;               // human-readable: "width 0.842 -> 0.850 m"
@@ -102,7 +124,8 @@ enum class PointUse : std::uint8_t { Free = 0, Floor, Ceiling, Wall, Column, Out
 
 struct StageTimes {
     double preprocessS = 0, voxelS = 0, outliersS = 0; // preprocess = voxel + outliers
-    double floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, columnsS = 0, tagsS = 0;
+    double floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, moldingsS = 0, columnsS = 0, tagsS = 0;
+    double totalS() const { return preprocessS + floorCeilingS + wallsS + labellingS + openingsS + moldingsS + columnsS + tagsS; }
 };
 
 struct StructureResult {
@@ -110,6 +133,7 @@ struct StructureResult {
     std::vector<Eigen::Vector2d> polygon;  // room polygon, counter-clockwise
     std::vector<Wall> walls;
     std::vector<Opening> openings;
+    std::vector<Molding> moldings;
     std::vector<Column> columns;
     std::vector<TagOutcome> tags;
     // The merged, downsampled, outlier-free cloud in the world frame and what each point is.

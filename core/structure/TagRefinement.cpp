@@ -122,7 +122,7 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
         case Element::Opening: openingTags.push_back(&t); break;
         case Element::Column: columnTags.push_back(&t); break;
         case Element::Floor: case Element::Ceiling: planeTags.push_back(&t); break;
-        default: break; // furniture and moldings belong to other stages
+        default: break; // moldings: refineMoldingsWithTags; furniture: a later stage
         }
     }
     // Walls: length and height.
@@ -266,6 +266,82 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
             out.tags.push_back({t->epc, "wall", wallId, "count-mismatch",
                                 "tag says " + std::to_string(*t->openings) + " openings, " + std::to_string(found) + " found"});
     }
+}
+
+// Moldings: the kind must agree (a door or window tag names an architrave around that kind of
+// opening, a wall tag a skirting or crown); the length is the run, and a skirting's run may go on
+// unseen behind furniture at its ends, so the measured length is only known to lie in
+// [lengthM - hiddenM, lengthM]. A matched tag sets the profile and depth it states.
+void refineMoldingsWithTags(std::span<const TagRecord> allTags, const StructureParams& p, StructureResult& out) {
+    const double tol = p.tagToleranceM;
+    std::vector<const TagRecord*> tags;
+    for (const TagRecord& t : allTags)
+        if (t.element == Element::Molding) tags.push_back(&t);
+    if (tags.empty()) return;
+    auto openingKind = [&](const Molding& m) -> std::optional<OpeningKind> {
+        for (const Opening& o : out.openings)
+            if (o.id == m.opening) return o.kind;
+        return std::nullopt;
+    };
+    // Where a molding's tag is stuck: mid-run, or on an architrave's head (docs/formats/tags-csv.md).
+    auto tagSpotOf = [&](const Molding& m) {
+        for (const Wall& w : out.walls)
+            if (w.id == m.wall) {
+                const Eigen::Vector2d xy = w.start + 0.5 * (m.u0 + m.u1) * (w.end - w.start).normalized();
+                const double z = m.kind == MoldingKind::Architrave ? m.z1 - 0.5 * m.profileM : 0.5 * (m.z0 + m.z1);
+                return Eigen::Vector3d(xy.x(), xy.y(), out.floor.z + z);
+            }
+        return Eigen::Vector3d::Zero().eval();
+    };
+    auto pairs = assign(tags.size(), out.moldings.size(), [&](std::size_t ti, std::size_t mi) {
+        const TagRecord& t = *tags[ti];
+        const Molding& m = out.moldings[mi];
+        if (t.kind == rfid::Kind::WallMolding) {
+            if (m.kind == MoldingKind::Architrave) return -1.0;
+        } else {
+            const auto k = openingKind(m);
+            if (m.kind != MoldingKind::Architrave || !k || kindOf(t.kind) != *k) return -1.0;
+        }
+        double c = 0;
+        if (t.lengthM) {
+            const double s = sizeCost(m.lengthM - m.hiddenM, m.lengthM, *t.lengthM, tol);
+            if (s < 0) return -1.0;
+            c += s;
+        }
+        if (t.widthM) { const double d = std::abs(*t.widthM - m.profileM); if (d > tol) return -1.0; c += d; }
+        if (t.depthM) { const double d = std::abs(*t.depthM - m.depthM); if (d > tol) return -1.0; c += d; }
+        return c + positionCost(t, tagSpotOf(m));
+    });
+    std::vector<bool> done(tags.size(), false);
+    for (const Pair& pr : pairs) {
+        const TagRecord& t = *tags[pr.tag];
+        Molding& m = out.moldings[pr.elem];
+        TagOutcome r{t.epc, "molding", m.id, "matched", ""};
+        if (t.lengthM) append(r.change, fmt("length", m.lengthM, *t.lengthM));
+        if (t.widthM) {
+            const double d = *t.widthM - m.profileM;
+            append(r.change, fmt("profile", m.profileM, *t.widthM));
+            switch (m.kind) {
+            case MoldingKind::Skirting: m.z1 += d; break;
+            case MoldingKind::Crown: m.z0 -= d; break;
+            case MoldingKind::Architrave: {
+                // The inner edge is the opening's; the outer edges move out by the difference.
+                const bool door = openingKind(m) == OpeningKind::Door;
+                m.u0 -= d; m.u1 += d; m.z1 += d;
+                if (!door) m.z0 -= d;
+                m.lengthM += door ? 2.0 * d : 4.0 * d; // the run on the centre line moves out by d / 2 a side
+                break;
+            }
+            }
+            m.profileM = *t.widthM;
+        }
+        if (t.depthM) { append(r.change, fmt("depth", m.depthM, *t.depthM)); m.depthM = *t.depthM; }
+        m.tag = t.epc;
+        out.tags.push_back(r);
+        done[pr.tag] = true;
+    }
+    for (std::size_t i = 0; i < tags.size(); ++i)
+        if (!done[i]) out.tags.push_back({tags[i]->epc, "molding", "", "unmatched", "no detected molding within tolerance"});
 }
 
 } // namespace scantag::structure::detail

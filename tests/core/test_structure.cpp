@@ -11,24 +11,19 @@ namespace {
 using testing::room;
 using sim::RoomLayout;
 
-struct Case { RoomLayout layout; std::uint64_t seed; };
+// Each room also runs with moldings (skirting, crown, architraves), which must change nothing the
+// other checks measure.
+struct Case { RoomLayout layout; std::uint64_t seed; bool moldings = false; };
 
-class StructureOnRoom : public ::testing::TestWithParam<Case> {};
+class StructureOnRoom : public ::testing::TestWithParam<Case> {
+protected:
+    static const sim::SceneSpec& truthOf(const Case& c) { return room(c.layout, c.seed, 0.2, c.moldings).scene; }
+};
 
-const StructureResult& detected(const Case& c, bool withTags) {
-    static std::map<std::tuple<int, std::uint64_t, bool>, StructureResult> cache;
-    const auto key = std::make_tuple(int(c.layout), c.seed, withTags);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
-    const auto& r = room(c.layout, c.seed);
-    std::vector<rfid::TagRecord> none;
-    auto res = detectStructure(r.scans, StructureParams{}, withTags ? std::span<const rfid::TagRecord>(r.tags)
-                                                                    : std::span<const rfid::TagRecord>(none));
-    if (!res) throw std::runtime_error(res.error().describe());
-    return cache.emplace(key, std::move(res).value()).first->second;
-}
+const StructureResult& detected(const Case& c, bool withTags) { return testing::detected(c.layout, c.seed, c.moldings, withTags); }
 
 TEST_P(StructureOnRoom, FloorAndCeilingWithinOneCentimetre) {
-    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), false);
     EXPECT_NEAR(r.floor.z, truth.floorZ, 0.01);
     EXPECT_NEAR(r.ceiling.z, truth.ceilingZ, 0.01);
@@ -36,7 +31,7 @@ TEST_P(StructureOnRoom, FloorAndCeilingWithinOneCentimetre) {
 }
 
 TEST_P(StructureOnRoom, EveryWallFoundNoFalseWall) {
-    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), false);
     ASSERT_EQ(r.walls.size(), truth.walls.size());
     for (const auto& tw : truth.walls) {
@@ -54,7 +49,7 @@ TEST_P(StructureOnRoom, EveryWallFoundNoFalseWall) {
 }
 
 TEST_P(StructureOnRoom, OpeningsFoundWithTheirKindNoFalseOnes) {
-    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), false);
     EXPECT_EQ(r.openings.size(), truth.openings.size());
     for (const auto& to : truth.openings) {
@@ -72,7 +67,7 @@ TEST_P(StructureOnRoom, OpeningsFoundWithTheirKindNoFalseOnes) {
 }
 
 TEST_P(StructureOnRoom, TagsSnapOpeningsToTheirSizeAndGiveEpcs) {
-    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), true);
     ASSERT_EQ(r.openings.size(), truth.openings.size());
     for (const auto& to : truth.openings) {
@@ -100,7 +95,7 @@ TEST_P(StructureOnRoom, TagsSnapOpeningsToTheirSizeAndGiveEpcs) {
 }
 
 TEST_P(StructureOnRoom, FreeStandingColumns) {
-    const auto& truth = room(GetParam().layout, GetParam().seed).scene;
+    const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), false);
     std::size_t expected = 0;
     for (const auto& f : truth.furniture) {
@@ -133,9 +128,12 @@ INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
                          // L seed 2012 is the bundled sample room (cmake/SampleProject.cmake): its walls once
                          // failed to close in the top view.
                          ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
-                                           Case{RoomLayout::LShaped, 2012}, Case{RoomLayout::Skewed, 3}),
+                                           Case{RoomLayout::LShaped, 2012}, Case{RoomLayout::Skewed, 3},
+                                           Case{RoomLayout::Rectangular, 1, true}, Case{RoomLayout::LShaped, 2, true},
+                                           Case{RoomLayout::Skewed, 3, true}),
                          [](const auto& info) {
-                             return std::string(sim::toString(info.param.layout)) + "_seed" + std::to_string(info.param.seed);
+                             return std::string(sim::toString(info.param.layout)) + "_seed" + std::to_string(info.param.seed) +
+                                    (info.param.moldings ? "_moldings" : "");
                          });
 
 TEST(Structure, CancelBeforeStartAndMidway) {

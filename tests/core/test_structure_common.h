@@ -22,14 +22,15 @@ struct Room {
     std::vector<rfid::TagRecord> tags; // the room's tags.csv, through the canonical reader
 };
 
-inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepDeg = 0.2) {
-    static std::map<std::tuple<int, std::uint64_t, double>, Room> cache;
-    const auto key = std::make_tuple(int(layout), seed, stepDeg);
+inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepDeg = 0.2, bool moldings = false) {
+    static std::map<std::tuple<int, std::uint64_t, double, bool>, Room> cache;
+    const auto key = std::make_tuple(int(layout), seed, stepDeg, moldings);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
     Room r;
     sim::SceneOptions o;
     o.seed = seed;
     o.layout = layout;
+    o.moldings = moldings;
     auto scene = sim::makeScene(o);
     if (!scene) throw std::runtime_error(scene.error().describe());
     r.scene = std::move(scene).value();
@@ -48,6 +49,20 @@ inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepD
     for (auto& t : r.tags)
         if (t.position) t.position = r.scene.scanners.front().worldFromScan * *t.position;
     return cache.emplace(key, std::move(r)).first->second;
+}
+
+// detectStructure on room(layout, seed, 0.2, moldings) with default parameters, with or without
+// the room's tags; once per process.
+inline const StructureResult& detected(sim::RoomLayout layout, std::uint64_t seed, bool moldings, bool withTags) {
+    static std::map<std::tuple<int, std::uint64_t, bool, bool>, StructureResult> cache;
+    const auto key = std::make_tuple(int(layout), seed, moldings, withTags);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    const auto& r = room(layout, seed, 0.2, moldings);
+    std::vector<rfid::TagRecord> none;
+    auto res = detectStructure(r.scans, StructureParams{}, withTags ? std::span<const rfid::TagRecord>(r.tags)
+                                                                    : std::span<const rfid::TagRecord>(none));
+    if (!res) throw std::runtime_error(res.error().describe());
+    return cache.emplace(key, std::move(res).value()).first->second;
 }
 
 inline double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

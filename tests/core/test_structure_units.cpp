@@ -144,6 +144,27 @@ TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     o.firmLeft = false;
     o.centre = {1.6, 0, 1.5};
     s.openings.push_back(o);
+    Molding a;
+    a.id = "M1";
+    a.kind = MoldingKind::Architrave;
+    a.wall = "W1";
+    a.opening = "O1";
+    a.u0 = 0.93;
+    a.u1 = 2.27;
+    a.z0 = 0.83;
+    a.z1 = 2.17;
+    a.profileM = 0.07;
+    a.depthM = 0.015;
+    a.lengthM = 5.36;
+    a.tag = "303400000000000000000002";
+    s.moldings.push_back(a);
+    Molding k = a;
+    k.id = "M2";
+    k.kind = MoldingKind::Skirting;
+    k.opening.clear();
+    k.tag.clear();
+    k.hiddenM = 0.4;
+    s.moldings.push_back(k);
     Column c;
     c.id = "C1";
     c.kind = ColumnKind::Square;
@@ -170,6 +191,19 @@ TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     EXPECT_DOUBLE_EQ(r.openings[0].z1, 2.1);
     EXPECT_FALSE(r.openings[0].firmLeft);
     EXPECT_TRUE(r.openings[0].tag.empty());
+    ASSERT_EQ(r.moldings.size(), 2u);
+    EXPECT_EQ(r.moldings[0].kind, MoldingKind::Architrave);
+    EXPECT_EQ(r.moldings[0].opening, "O1");
+    EXPECT_EQ(r.moldings[0].tag, a.tag);
+    EXPECT_DOUBLE_EQ(r.moldings[0].u0, 0.93);
+    EXPECT_DOUBLE_EQ(r.moldings[0].z1, 2.17);
+    EXPECT_DOUBLE_EQ(r.moldings[0].profileM, 0.07);
+    EXPECT_DOUBLE_EQ(r.moldings[0].depthM, 0.015);
+    EXPECT_DOUBLE_EQ(r.moldings[0].lengthM, 5.36);
+    EXPECT_EQ(r.moldings[1].kind, MoldingKind::Skirting);
+    EXPECT_TRUE(r.moldings[1].opening.empty());
+    EXPECT_TRUE(r.moldings[1].tag.empty());
+    EXPECT_DOUBLE_EQ(r.moldings[1].hiddenM, 0.4);
     ASSERT_EQ(r.columns.size(), 1u);
     EXPECT_EQ(r.columns[0].kind, ColumnKind::Square);
     ASSERT_EQ(r.tags.size(), 1u);
@@ -188,6 +222,25 @@ TEST(ModelJsonStructure, RoundTripsAndToleratesBadEntries) {
     ASSERT_EQ(tolerant->problems.size(), 1u);
     EXPECT_NE(tolerant->problems[0].message.find("structure.openings[0]"), std::string::npos) << tolerant->problems[0].message;
     EXPECT_NE(tolerant->problems[0].message.find("skylight"), std::string::npos);
+
+    // So is a molding whose rectangle does not rise, or whose kind is unknown.
+    std::string moldingText = model::toJson(m);
+    const auto skirting = moldingText.find("\"skirting\"");
+    ASSERT_NE(skirting, std::string::npos);
+    moldingText.replace(skirting, 10, "\"dado\"");
+    auto badKind = model::fromJson(moldingText, "mem");
+    ASSERT_TRUE(badKind && badKind->structure);
+    ASSERT_EQ(badKind->structure->moldings.size(), 1u);
+    ASSERT_EQ(badKind->problems.size(), 1u);
+    EXPECT_NE(badKind->problems[0].message.find("structure.moldings[1]"), std::string::npos) << badKind->problems[0].message;
+    EXPECT_NE(badKind->problems[0].message.find("dado"), std::string::npos);
+    model::Model flat = m;
+    flat.structure->moldings[0].z1 = flat.structure->moldings[0].z0;
+    auto badRect = model::fromJson(model::toJson(flat), "mem");
+    ASSERT_TRUE(badRect && badRect->structure);
+    EXPECT_EQ(badRect->structure->moldings.size(), 1u);
+    ASSERT_EQ(badRect->problems.size(), 1u);
+    EXPECT_NE(badRect->problems[0].message.find("structure.moldings[0]"), std::string::npos) << badRect->problems[0].message;
 }
 
 } // namespace

@@ -2,7 +2,7 @@
 // voxel grid against PCL's VoxelGrid on the same merged cloud in the same run, and accuracy
 // against ground truth. Usage:
 //   scantag-bench-structure [--steps 0.16,0.08] [--layout rect|L|skew] [--seed N] [--scans 2..4]
-//                           [--voxel-peer 0.02] [--threads 2]
+//                           [--voxel-peer 0.02] [--threads 2] [--moldings 0|1]
 #include "core/rfid/TagTableCsv.h"
 #include "core/sim/SceneGenerator.h"
 #include "core/sim/ScanSimulator.h"
@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     int scansN = 3, threads = 2;
     double peerVoxel = 0.02;
+    bool moldings = false;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--steps")) steps = parseList(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--layout")) layout = argv[i + 1];
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--scans")) scansN = std::stoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--voxel-peer")) peerVoxel = std::stod(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--moldings")) moldings = std::stoi(argv[i + 1]) != 0;
         else { std::fprintf(stderr, "unknown option %s\n", argv[i]); return 2; }
     }
     auto lay = sim::parseLayout(layout);
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
     so.seed = seed;
     so.layout = *lay;
     so.scannerCount = scansN;
+    so.moldings = moldings;
     auto scene = sim::makeScene(so);
     if (!scene) { std::fprintf(stderr, "%s\n", scene.error().describe().c_str()); return 1; }
     auto tags = rfid::parseTagTable(sim::tagsCsv(*scene), "tags.csv");
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
         std::printf("walls         %6.3f\n", tm.wallsS);
         std::printf("labelling     %6.3f\n", tm.labellingS);
         std::printf("openings      %6.3f\n", tm.openingsS);
+        std::printf("moldings      %6.3f  (%zu found)\n", tm.moldingsS, res->moldings.size());
         std::printf("columns       %6.3f\n", tm.columnsS);
         std::printf("total         %6.3f  (paper: 31.57 s for all walls of a 30-40 M point room)\n", total);
         std::printf("walls..openings after preprocessing: %.3f s\n", tm.floorCeilingS + tm.wallsS + tm.labellingS + tm.openingsS);
