@@ -220,6 +220,19 @@ TEST_F(CliRegister, TargetKindIsCheckedAndSphereIsTheDefault) {
     auto plain = run({"--picks", (kDir / "picks.csv").string(), "--out", (kDir / "kind_default.json").string()});
     ASSERT_EQ(plain.exitCode, 0) << plain.err;
     const json a = json::parse(readText(kDir / "kind_sphere.json")), b = json::parse(readText(kDir / "kind_default.json"));
-    EXPECT_EQ(a["scans"], b["scans"]);
-    EXPECT_DOUBLE_EQ(a["rms_m"].get<double>(), b["rms_m"].get<double>());
+    // The same solve, but not always the same last bits: Eigen's vectorised sums start where the
+    // heap put the arrays, and two processes with different arguments lay out the heap differently
+    // (seen as 1e-17 differences in sigma after an unrelated change). So: equal to 1e-12.
+    ASSERT_EQ(a["scans"].size(), b["scans"].size());
+    for (std::size_t k = 0; k < a["scans"].size(); ++k) {
+        const auto &sa = a["scans"][k], &sb = b["scans"][k];
+        EXPECT_EQ(sa["name"], sb["name"]);
+        EXPECT_EQ(sa["registered"], sb["registered"]);
+        for (std::size_t i = 0; i < 16; ++i)
+            EXPECT_NEAR(sa["world_from_scan"][i].get<double>(), sb["world_from_scan"][i].get<double>(), 1e-12) << k << " " << i;
+        for (const char* part : {"rotation_deg", "translation_m"})
+            for (std::size_t i = 0; i < 3; ++i)
+                EXPECT_NEAR(sa["sigma"][part][i].get<double>(), sb["sigma"][part][i].get<double>(), 1e-12) << k << " " << part;
+    }
+    EXPECT_NEAR(a["rms_m"].get<double>(), b["rms_m"].get<double>(), 1e-12);
 }
