@@ -34,6 +34,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 using scantag::app::MainWindow;
 namespace w = scantag::widgets;
@@ -45,13 +46,13 @@ const fs::path kTmp = fs::path(SCANTAG_TEST_TMP) / "gui-structure";
 const fs::path kRoom = kTmp / "room";    // scantag-sim's output, with ground_truth.json
 const fs::path kProject = kTmp / "run"; // scantag-cli run --detect's model.json and label images
 
-// The bundled sample's room (same simulator arguments as cmake/SampleProject.cmake): L-shaped, so
-// some walls have no opening, which the click test needs.
+// The bundled sample's room (same simulator arguments as cmake/SampleProject.cmake) plus moldings:
+// L-shaped, so some walls have no opening, which the click test needs.
 void makeRoom() {
     using scantag::testing::runProcess;
     const std::string bin = SCANTAG_BIN_DIR;
     fs::remove_all(kTmp);
-    auto sim = runProcess(bin + "/scantag-sim", {"--out", kRoom.string(), "--seed", "2012", "--layout", "L", "--scans", "3", "--step-deg", "0.2", "--formats", "ply", "--quiet"});
+    auto sim = runProcess(bin + "/scantag-sim", {"--out", kRoom.string(), "--seed", "2012", "--layout", "L", "--scans", "3", "--step-deg", "0.2", "--formats", "ply", "--moldings", "--quiet"});
     ASSERT_EQ(sim.exitCode, 0) << sim.err;
     auto run = runProcess(bin + "/scantag-cli", {"run", (kRoom / "scan_00.ply").string(), (kRoom / "scan_01.ply").string(),
                                                  (kRoom / "scan_02.ply").string(), "--picks", (kRoom / "picks.csv").string(),
@@ -279,6 +280,35 @@ TEST_F(GuiStructure, TagSelectionSelectsItsElement) {
     tags->selectTag(QString::fromStdString(tagged->tag));
     EXPECT_EQ(panel()->selectedElement().toStdString(), tagged->id);
     EXPECT_EQ(w::StructureViewLink::elementOfTag(s, QString::fromStdString(tagged->tag).toUpper()).toStdString(), tagged->id);
+}
+
+TEST_F(GuiStructure, MoldingsAreListedDrawnTaggedAndDeletedWithUndo) {
+    const auto truth = groundTruth();
+    const auto before = structure()->current();
+    ASSERT_FALSE(truth["moldings"].empty());
+    EXPECT_EQ(before.moldings.size(), truth["moldings"].size());
+    auto* m = panel()->listModel();
+    EXPECT_EQ(m->countOf(w::StructureRowKind::Molding), int(before.moldings.size()));
+    // Drawn as patches on their walls' faces: at least one per molding, an architrave one per side.
+    const auto scene = w::StructureViewLink::sceneFor(before);
+    std::map<std::string, int> patches;
+    for (const auto& shape : scene.shapes) ++patches[shape.id.toStdString()];
+    for (const auto& g : before.moldings) {
+        EXPECT_GE(patches[g.id], g.kind == scantag::structure::MoldingKind::Architrave ? 3 : 1) << g.id;
+        EXPECT_FALSE(g.tag.empty()) << g.id << " took no tag";
+    }
+    // Its tag selected in the Tags panel selects it; Delete removes it in one undo step.
+    const auto& g = before.moldings.front();
+    auto* tags = win_->findChild<w::TagsPanel*>();
+    panel()->selectElement({});
+    tags->selectTag(QString::fromStdString(g.tag));
+    ASSERT_EQ(panel()->selectedElement().toStdString(), g.id);
+    ASSERT_TRUE(panel()->editBox()->deleteButton()->isEnabled());
+    QTest::mouseClick(panel()->editBox()->deleteButton(), Qt::LeftButton);
+    EXPECT_EQ(w::findMolding(structure()->current(), g.id), nullptr);
+    EXPECT_EQ(stack()->command(stack()->index() - 1)->text(), QStringLiteral("Delete molding ") + QString::fromStdString(g.id));
+    stack()->undo();
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
 }
 
 TEST_F(GuiStructure, ClickingAWallInTheViewSelectsIt) {

@@ -41,4 +41,31 @@ inline model::StructureSection handMadeRoom() {
     return s;
 }
 
+// The same room with moldings: an architrave M1 framing the door (8 cm faces), skirting runs M2
+// and M3 on W1 either side of it, a crown M4 along W1 and a skirting M5 along W3.
+inline model::StructureSection handMadeRoomWithMoldings() {
+    model::StructureSection s = handMadeRoom();
+    auto add = [&](std::string id, structure::MoldingKind k, std::string wall, double u0, double u1, double z0, double z1,
+                   double profile, std::string opening = {}) {
+        structure::Molding m;
+        m.id = std::move(id);
+        m.kind = k;
+        m.wall = std::move(wall);
+        m.opening = std::move(opening);
+        m.u0 = u0, m.u1 = u1, m.z0 = z0, m.z1 = z1;
+        m.profileM = profile;
+        m.depthM = 0.015;
+        m.lengthM = k == structure::MoldingKind::Architrave ? 2 * (2.1 + 0.04) + (0.9 + 0.08) : u1 - u0;
+        m.tag = "3034000000000000000000" + std::to_string(10 + s.moldings.size());
+        s.moldings.push_back(m);
+    };
+    using K = structure::MoldingKind;
+    add("M1", K::Architrave, "W1", 0.92, 1.98, 0.0, 2.18, 0.08, "O1");
+    add("M2", K::Skirting, "W1", 0.0, 0.92, 0.0, 0.1, 0.1);
+    add("M3", K::Skirting, "W1", 1.98, 4.0, 0.0, 0.1, 0.1);
+    add("M4", K::Crown, "W1", 0.0, 4.0, 2.42, 2.5, 0.08);
+    add("M5", K::Skirting, "W3", 0.0, 4.0, 0.0, 0.1, 0.1);
+    return s;
+}
+
 } // namespace scantag::testing

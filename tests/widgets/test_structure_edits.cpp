@@ -138,3 +138,87 @@ TEST(StructureEdits, ProjectRecordsRoundTripAndReplayCorrections) {
     EXPECT_TRUE(c.state().detected.walls[0].labels.cells.empty());
     EXPECT_FALSE(c.state().detected.walls[1].labels.cells.empty());
 }
+
+TEST(StructureEdits, MoldingsFollowASplitAndAMergeOfTheirWall) {
+    const auto s0 = scantag::testing::handMadeRoomWithMoldings();
+    auto s = s0;
+    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
+    split.splitAtM = 3.0;
+    ASSERT_TRUE(applyCorrection(s, split));
+    EXPECT_EQ(findMolding(s, "M1")->wall, "W1.1"); // with its door
+    EXPECT_EQ(findMolding(s, "M2")->wall, "W1.1");
+    EXPECT_EQ(findMolding(s, "M3"), nullptr);      // across the cut: two runs, untagged
+    const auto* a = findMolding(s, "M3.1");
+    const auto* b = findMolding(s, "M3.2");
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->wall, "W1.1");
+    EXPECT_EQ(b->wall, "W1.2");
+    EXPECT_NEAR(a->u0, 1.98, 1e-12);
+    EXPECT_NEAR(a->u1, 3.0, 1e-12);
+    EXPECT_NEAR(b->u0, 0.0, 1e-12);
+    EXPECT_NEAR(b->u1, 1.0, 1e-12);
+    EXPECT_NEAR(a->lengthM + b->lengthM, 4.0 - 1.98, 1e-12);
+    EXPECT_TRUE(a->tag.empty() && b->tag.empty());
+    ASSERT_TRUE(findMolding(s, "M4.1") && findMolding(s, "M4.2"));
+    EXPECT_EQ(findMolding(s, "M5")->wall, "W3");   // other walls untouched
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1.1", "W1.2")));
+    const std::string merged = "W1.1+W1.2";
+    for (const char* id : {"M1", "M2", "M3.1", "M3.2", "M4.1", "M4.2"}) {
+        ASSERT_NE(findMolding(s, id), nullptr) << id;
+        EXPECT_EQ(findMolding(s, id)->wall, merged) << id;
+    }
+    EXPECT_NEAR(findMolding(s, "M1")->u0, 0.92, 1e-9); // where they were on W1
+    EXPECT_NEAR(findMolding(s, "M3.2")->u0, 3.0, 1e-9);
+    EXPECT_NEAR(findMolding(s, "M3.2")->u1, 4.0, 1e-9);
+}
+
+TEST(StructureEdits, AnEditedOpeningTakesItsArchitraveAndDeletionsTakeTheirMoldings) {
+    auto s = scantag::testing::handMadeRoomWithMoldings();
+    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
+    edit.u0 = 2.0, edit.u1 = 2.9, edit.z0 = 0, edit.z1 = 2.0;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    const auto* m = findMolding(s, "M1");
+    EXPECT_NEAR(m->u0, 1.92, 1e-12);
+    EXPECT_NEAR(m->u1, 2.98, 1e-12);
+    EXPECT_NEAR(m->z0, 0.0, 1e-12);
+    EXPECT_NEAR(m->z1, 2.08, 1e-12);
+    EXPECT_NEAR(m->lengthM, 2 * (2.0 + 0.04) + (0.9 + 0.08), 1e-12); // 0.1 m lower: two jambs shorter
+    auto inFrame = make(StructureCorrection::Kind::SplitWall, "W1");
+    inFrame.splitAtM = 1.95; // beside the door, within its architrave (1.92..2.98 after the edit)
+    const auto refused = applyCorrection(s, inFrame);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("inside architrave M1"), std::string::npos) << refused.error().message;
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteOpening, "O1")));
+    EXPECT_EQ(findMolding(s, "M1"), nullptr);
+    auto st = applyCorrection(s, make(StructureCorrection::Kind::DeleteMolding, "M9"));
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.error().message.find("no molding M9"), std::string::npos) << st.error().message;
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteMolding, "M5")));
+    EXPECT_EQ(findMolding(s, "M5"), nullptr);
+    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteWall, "W1")));
+    EXPECT_TRUE(s.moldings.empty());
+    EXPECT_EQ(describe(make(StructureCorrection::Kind::DeleteMolding, "M5")), "Delete molding M5");
+}
+
+TEST(StructureEdits, MoldingRecordsAndTheirDeletionRoundTrip) {
+    StructureCollection a;
+    StructureState st;
+    st.present = true;
+    st.detected = scantag::testing::handMadeRoomWithMoldings();
+    a.setState(st);
+    ASSERT_TRUE(a.addCorrection(make(StructureCorrection::Kind::DeleteMolding, "M4")));
+    project::ProjectContent content;
+    a.saveTo(content);
+    int moldingRecords = 0;
+    for (const auto& r : content.elements) moldingRecords += r.type == "molding";
+    EXPECT_EQ(moldingRecords, 5);
+    ASSERT_EQ(content.corrections.size(), 1u);
+    EXPECT_EQ(content.corrections[0].type, "delete-molding");
+    EXPECT_EQ(content.corrections[0].elementId, 300003); // M4, the fourth molding
+    StructureCollection b;
+    b.loadFrom(content);
+    EXPECT_EQ(b.state().detected.moldings.size(), 5u);
+    EXPECT_EQ(b.current().moldings.size(), 4u);
+    EXPECT_EQ(b.corrections(), a.corrections());
+    EXPECT_EQ(jsonOf(b.current()), jsonOf(a.current()));
+}

@@ -28,6 +28,7 @@ inline const QColor kFloor(200, 170, 120);   // warm sand
 inline const QColor kCeiling(180, 180, 200); // pale
 inline const QColor kWall(120, 170, 230);    // light blue
 inline const QColor kColumn(230, 120, 200);  // pink
+inline const QColor kMolding(250, 140, 40);  // orange
 inline const QColor kHighlight(255, 0, 255); // magenta, as the highlighted marker
 
 } // namespace scantag::widgets::structure_colours

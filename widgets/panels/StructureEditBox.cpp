@@ -77,9 +77,9 @@ StructureEditBox::StructureEditBox(QWidget* parent) : QWidget(parent) {
 }
 
 void StructureEditBox::setSelection(const std::vector<const structure::Wall*>& walls, const structure::Opening* opening,
-                                    const structure::Wall* openingWall) {
-    const bool oneWall = walls.size() == 1 && !opening, twoWalls = walls.size() == 2 && !opening;
-    delete_->setEnabled((walls.size() == 1) != bool(opening) && walls.size() <= 1);
+                                    const structure::Wall* openingWall, const structure::Molding* molding) {
+    const bool oneWall = walls.size() == 1 && !opening && !molding, twoWalls = walls.size() == 2 && !opening && !molding;
+    delete_->setEnabled(int(walls.size()) + bool(opening) + bool(molding) == 1);
     merge_->setEnabled(twoWalls);
     splitRow_->setVisible(oneWall);
     rectRow_->setVisible(opening && walls.empty());

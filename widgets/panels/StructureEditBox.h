@@ -18,9 +18,10 @@ class StructureEditBox : public QWidget {
 public:
     explicit StructureEditBox(QWidget* parent = nullptr);
 
-    // The selection: nothing, one wall, two walls, one opening (others: only Delete where it applies).
+    // The selection: nothing, one wall, two walls, one opening or one molding (others: only Delete
+    // where it applies).
     void setSelection(const std::vector<const structure::Wall*>& walls, const structure::Opening* opening,
-                      const structure::Wall* openingWall);
+                      const structure::Wall* openingWall, const structure::Molding* molding = nullptr);
 
     QPushButton* deleteButton() const { return delete_; }
     QPushButton* mergeButton() const { return merge_; }

@@ -34,6 +34,7 @@ void StructureListModel::rebuild() {
         std::set<std::string> ids{"FLOOR", "CEILING"};
         for (const auto& w : s.walls) ids.insert(w.id);
         for (const auto& o : s.openings) ids.insert(o.id);
+        for (const auto& m : s.moldings) ids.insert(m.id);
         for (const auto& c : s.columns) ids.insert(c.id);
         // What the tags did, per element; a tag whose element is gone counts as unmatched.
         auto tagsOf = [&](const std::string& id, QString* tip) {
@@ -65,6 +66,15 @@ void StructureListModel::rebuild() {
                 tr("%1 %2 on %3").arg(QString::fromStdString(o.id), QString::fromUtf8(structure::toString(o.kind).data()),
                                       QString::fromStdString(o.wall)),
                 size);
+        }
+        for (const auto& m : s.moldings) {
+            QString element = tr("%1 %2 on %3").arg(QString::fromStdString(m.id), QString::fromUtf8(structure::toString(m.kind).data()),
+                                                    QString::fromStdString(m.wall));
+            if (!m.opening.empty()) element += tr(" around %1").arg(QString::fromStdString(m.opening));
+            // Profile x depth in millimetres, as a joiner would order it; then the run.
+            add(StructureRowKind::Molding, m.id, element,
+                tr("%1 x %2 mm, %3 m").arg(QString::number(m.profileM * 1000, 'f', 0), QString::number(m.depthM * 1000, 'f', 0),
+                                           metres(m.lengthM)));
         }
         for (const auto& c : s.columns)
             add(StructureRowKind::Column, c.id,

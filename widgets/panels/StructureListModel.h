@@ -1,7 +1,7 @@
 #pragma once
 // StructureListModel: the Structure panel's results list over a StructureCollection's current
 // structure. One row per element (floor, ceiling, walls with length x height, openings with type
-// and size, columns), then one row per tag that matched nothing (or whose element a correction
+// and size, moldings with profile x depth, columns), then one row per tag that matched nothing (or whose element a correction
 // removed). Columns: element, size, and what the tags did to it ("width 0.842 -> 0.850 m").
 // Read only; rebuilt on every change of the collection. GUI thread only.
 #include <QAbstractTableModel>
@@ -15,7 +15,7 @@ namespace scantag::widgets {
 class StructureCollection;
 
 enum class StructureColumn { Element = 0, Size, Tags, Count };
-enum class StructureRowKind { Floor, Ceiling, Wall, Opening, Column, UnmatchedTag };
+enum class StructureRowKind { Floor, Ceiling, Wall, Opening, Molding, Column, UnmatchedTag };
 
 class StructureListModel : public QAbstractTableModel {
     Q_OBJECT

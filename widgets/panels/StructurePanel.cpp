@@ -33,7 +33,7 @@ std::vector<model::TagMatch> matchesOf(const model::StructureSection& s) {
     std::vector<model::TagMatch> out;
     auto exists = [&](const std::string& id) {
         if (id == "FLOOR" || id == "CEILING") return true;
-        return findWall(s, id) || findOpening(s, id) ||
+        return findWall(s, id) || findOpening(s, id) || findMolding(s, id) ||
                std::any_of(s.columns.begin(), s.columns.end(), [&](const auto& c) { return c.id == id; });
     };
     for (const auto& t : s.tags) {
@@ -69,7 +69,7 @@ StructurePanel::StructurePanel(QWidget* parent)
 
     auto* buttons = new QHBoxLayout;
     run_ = new QPushButton(tr("Detect structure"), this);
-    run_->setToolTip(tr("Find floor, ceiling, walls, openings and columns in the registered scans, refined by the tags"));
+    run_->setToolTip(tr("Find floor, ceiling, walls, openings, moldings and columns in the registered scans, refined by the tags"));
     cancel_ = new QPushButton(tr("Cancel"), this);
     auto* paramsToggle = new QToolButton(this);
     paramsToggle->setText(tr("Parameters"));
@@ -203,8 +203,7 @@ bool StructurePanel::run() {
             d.section = model::sectionOf(*r);
             for (std::size_t i = 0; i < d.section.walls.size(); ++i) d.section.walls[i].labels = std::move(r->walls[i].labels);
             d.inputPoints = r->inputPoints;
-            const auto& t = r->times;
-            d.seconds = t.preprocessS + t.floorCeilingS + t.wallsS + t.labellingS + t.openingsS + t.columnsS + t.tagsS;
+            d.seconds = r->times.totalS();
             return d;
         },
         [this](Result<Detected> result) {
@@ -223,9 +222,10 @@ bool StructurePanel::run() {
             st.detected = std::move(result->section);
             const QString name = detectionStepName(st.detected);
             const model::StructureSection& s = st.detected;
-            showMessage(LogLevel::Info, tr("%1 walls, %2 openings, %3 columns from %4 points in %5 s")
+            showMessage(LogLevel::Info, tr("%1 walls, %2 openings, %3 moldings, %4 columns from %5 points in %6 s")
                                             .arg(s.walls.size())
                                             .arg(s.openings.size())
+                                            .arg(s.moldings.size())
                                             .arg(s.columns.size())
                                             .arg(qulonglong(result->inputPoints))
                                             .arg(result->seconds, 0, 'f', 2));
@@ -254,12 +254,13 @@ void StructurePanel::onStructureChanged() {
     if (structure_->hasStructure()) {
         int unmatched = 0;
         for (int r = 0; r < model_->rowCount(); ++r) unmatched += model_->kindAt(r) == StructureRowKind::UnmatchedTag;
-        summary_->setText(tr("Floor at %1 m, ceiling %2 m above it; %3 walls, %4 openings, %5 columns; %6 tag(s) matched nothing. "
-                             "%7 correction(s).")
+        summary_->setText(tr("Floor at %1 m, ceiling %2 m above it; %3 walls, %4 openings, %5 moldings, %6 columns; "
+                             "%7 tag(s) matched nothing. %8 correction(s).")
                               .arg(s.floor.z, 0, 'f', 3)
                               .arg(s.ceiling.z - s.floor.z, 0, 'f', 3)
                               .arg(s.walls.size())
                               .arg(s.openings.size())
+                              .arg(s.moldings.size())
                               .arg(s.columns.size())
                               .arg(unmatched)
                               .arg(structure_->corrections().size()));
@@ -311,17 +312,19 @@ void StructurePanel::onSelectionChanged() {
     const model::StructureSection& s = structure_->current();
     std::vector<const structure::Wall*> walls;
     const structure::Opening* opening = nullptr;
+    const structure::Molding* molding = nullptr;
     int others = 0;
     for (const QString& id : selectedElements()) {
         if (const auto* w = findWall(s, id.toStdString())) walls.push_back(w);
         else if (const auto* o = findOpening(s, id.toStdString()); o && !opening) opening = o;
+        else if (const auto* g = findMolding(s, id.toStdString()); g && !molding) molding = g;
         else ++others;
     }
     const structure::Wall* openingWall = opening ? findWall(s, opening->wall) : nullptr;
-    if (others || (opening && !walls.empty())) edit_->setSelection({}, nullptr, nullptr);
-    else edit_->setSelection(walls, opening, openingWall);
-    // The image follows the wall selected, or the wall of the opening selected.
-    const structure::Wall* shown = !walls.empty() ? walls.front() : openingWall;
+    if (others || (opening && !walls.empty()) || (molding && (opening || !walls.empty()))) edit_->setSelection({}, nullptr, nullptr);
+    else edit_->setSelection(walls, opening, openingWall, molding);
+    // The image follows the wall selected, or the wall of the opening or molding selected.
+    const structure::Wall* shown = !walls.empty() ? walls.front() : openingWall ? openingWall : molding ? findWall(s, molding->wall) : nullptr;
     if (shown) image_->setWall(*shown, s.openings);
     else if (!structure_->hasStructure() || !findWall(s, image_->wallId().toStdString())) image_->clear();
     image_->setSelectedOpening(opening ? QString::fromStdString(opening->id) : QString());
@@ -343,9 +346,10 @@ Status StructurePanel::deleteSelected() {
     c.element = id.toStdString();
     if (findWall(s, c.element)) c.kind = StructureCorrection::Kind::DeleteWall;
     else if (findOpening(s, c.element)) c.kind = StructureCorrection::Kind::DeleteOpening;
+    else if (findMolding(s, c.element)) c.kind = StructureCorrection::Kind::DeleteMolding;
     else {
-        showMessage(LogLevel::Warning, tr("Select a wall or an opening to delete."));
-        return makeError(ErrorCode::InvalidArgument, "structure correction: delete needs a wall or an opening");
+        showMessage(LogLevel::Warning, tr("Select a wall, an opening or a molding to delete."));
+        return makeError(ErrorCode::InvalidArgument, "structure correction: delete needs a wall, an opening or a molding");
     }
     return push(c);
 }

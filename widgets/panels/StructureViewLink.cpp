@@ -20,10 +20,12 @@ constexpr double kFrameInsetM = 0.02;  // frames sit this far into the room, cle
 
 std::array<double, 3> rgbOf(const QColor& c) { return {c.redF(), c.greenF(), c.blueF()}; }
 
+// What a click picks when shapes overlap: the small things standing on a wall before the wall.
 int rankOf(const QString& id, const model::StructureSection& s) {
     if (findOpening(s, id.toStdString())) return 0;
-    if (id.startsWith(QLatin1Char('C'))) return 1;
-    return 2;
+    if (findMolding(s, id.toStdString())) return 1;
+    if (id.startsWith(QLatin1Char('C'))) return 2;
+    return 3;
 }
 
 } // namespace
@@ -77,6 +79,28 @@ StructureScene StructureViewLink::sceneFor(const model::StructureSection& s) {
         scene.shapes.push_back({QString::fromStdString(o.id), Style::Frame,
                                 {at(o.u0, o.z0), at(o.u1, o.z0), at(o.u1, o.z1), at(o.u0, o.z1)}, rgbOf(sc::opening(o.kind)), 1.0});
     }
+    for (const auto& m : s.moldings) {
+        const structure::Wall* w = findWall(s, m.wall);
+        if (!w) continue;
+        const Eigen::Vector2d d = (w->end - w->start).normalized(), n(-d.y(), d.x());
+        // On the molding's face, in front of the wall's patch.
+        auto at = [&](double u, double z) {
+            const Eigen::Vector2d p = w->start + d * u + n * m.depthM;
+            return Eigen::Vector3d(p.x(), p.y(), zf + z);
+        };
+        auto strip = [&](double u0, double u1, double z0, double z1) {
+            if (u1 - u0 <= 0 || z1 - z0 <= 0) return;
+            scene.shapes.push_back({QString::fromStdString(m.id), Style::Patch, {at(u0, z0), at(u1, z0), at(u1, z1), at(u0, z1)},
+                                    rgbOf(sc::kMolding), 0.6});
+        };
+        const structure::Opening* o = m.opening.empty() ? nullptr : findOpening(s, m.opening);
+        if (!o) { strip(m.u0, m.u1, m.z0, m.z1); continue; }
+        // An architrave is its jambs, head and (windows) the strip under the sill.
+        strip(m.u0, o->u0, m.z0, m.z1);
+        strip(o->u1, m.u1, m.z0, m.z1);
+        strip(o->u0, o->u1, o->z1, m.z1);
+        strip(o->u0, o->u1, m.z0, o->z0);
+    }
     for (const auto& c : s.columns) {
         // One patch per side face: a prism of 16 sides for a cylinder, 4 for a square.
         const int sides = c.kind == structure::ColumnKind::Cylinder ? 16 : 4;
@@ -100,6 +124,8 @@ QString StructureViewLink::elementOfTag(const model::StructureSection& s, const 
         if (same(o.tag)) return QString::fromStdString(o.id);
     for (const auto& w : s.walls)
         if (same(w.tag)) return QString::fromStdString(w.id);
+    for (const auto& m : s.moldings)
+        if (same(m.tag)) return QString::fromStdString(m.id);
     for (const auto& c : s.columns)
         if (same(c.tag)) return QString::fromStdString(c.id);
     if (same(s.floor.tag)) return QStringLiteral("FLOOR");
@@ -135,7 +161,10 @@ QString StructureViewLink::elementAt(QPoint widgetPixel) const {
         if (!box.contains(click)) continue;
         if (!poly.containsPoint(click, Qt::OddEvenFill) && std::min(poly.boundingRect().width(), poly.boundingRect().height()) > 6)
             continue;
-        const int rank = rankOf(shape.id, panel_->collection()->current());
+        int rank = rankOf(shape.id, panel_->collection()->current());
+        // A molding seen edge-on (from above, say) is a line along its wall's line, and then the
+        // wall is what was meant.
+        if (rank == 1 && std::min(poly.boundingRect().width(), poly.boundingRect().height()) <= 6) rank = 4;
         const double area = box.width() * box.height();
         if (rank < bestRank || (rank == bestRank && area < bestArea)) {
             best = shape.id;

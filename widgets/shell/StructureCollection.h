@@ -1,14 +1,14 @@
 #pragma once
 // StructureCollection: the session's room structure. It owns what detection found (floor,
-// ceiling, walls with their occupancy label images, openings, columns, the tag outcomes) and the
-// operator's manual corrections, and serves the structure as corrected: current() is always the
+// ceiling, walls with their occupancy label images, openings, moldings, columns, the tag
+// outcomes) and the operator's manual corrections, and serves the structure as corrected: current() is always the
 // detected structure with the corrections applied in order, so undoing a correction is dropping
 // it and a saved project replays them. Edits come through the undo commands
 // (widgets/panels/StructureCommands.h), which call the setters below; every change emits changed().
 //
 // Project file (SessionPart): the detected elements go to ProjectContent::elements as JSON records
-// of types "structure", "floor", "ceiling", "wall", "opening", "column", and the corrections to
-// ProjectContent::corrections (docs/formats/project-structure.md). GUI thread only.
+// of types "structure", "floor", "ceiling", "wall", "opening", "column", "molding", and the
+// corrections to ProjectContent::corrections (docs/formats/project-structure.md). GUI thread only.
 #include "widgets/shell/SessionPart.h"
 #include "widgets/shell/StructureEdits.h"
 

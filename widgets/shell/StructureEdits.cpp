@@ -8,6 +8,8 @@ namespace scantag::widgets {
 
 using structure::CellLabel;
 using structure::LabelImage;
+using structure::Molding;
+using structure::MoldingKind;
 using structure::Opening;
 using structure::Wall;
 
@@ -91,6 +93,7 @@ Status deleteWall(model::StructureSection& s, const std::string& id) {
     if (!wallOf(s, id)) return bad("no wall " + id);
     std::erase_if(s.walls, [&](const Wall& w) { return w.id == id; });
     std::erase_if(s.openings, [&](const Opening& o) { return o.wall == id; });
+    std::erase_if(s.moldings, [&](const Molding& m) { return m.wall == id; });
     s.labelImages.erase(id);
     return {};
 }
@@ -99,6 +102,14 @@ Status deleteOpening(model::StructureSection& s, const std::string& id) {
     const auto before = s.openings.size();
     std::erase_if(s.openings, [&](const Opening& o) { return o.id == id; });
     if (s.openings.size() == before) return bad("no opening " + id);
+    std::erase_if(s.moldings, [&](const Molding& m) { return m.opening == id; });
+    return {};
+}
+
+Status deleteMolding(model::StructureSection& s, const std::string& id) {
+    const auto before = s.moldings.size();
+    std::erase_if(s.moldings, [&](const Molding& m) { return m.id == id; });
+    if (s.moldings.size() == before) return bad("no molding " + id);
     return {};
 }
 
@@ -137,6 +148,15 @@ Status mergeWalls(model::StructureSection& s, const std::string& ida, const std:
         o.seenU1 += shift;
         o.wall = m.id;
     }
+    for (Molding& g : s.moldings) {
+        const Wall* src = g.wall == ida ? a : (g.wall == idb ? b : nullptr);
+        if (!src) continue;
+        const Eigen::Vector2d c = src->start + direction(*src) * (0.5 * (g.u0 + g.u1));
+        const double uc = (c - m.start).dot(d), half = 0.5 * (g.u1 - g.u0);
+        g.u0 = uc - half;
+        g.u1 = uc + half;
+        g.wall = m.id;
+    }
     const auto pos = std::size_t(a - s.walls.data());
     s.walls[pos] = std::move(m);
     s.labelImages.erase(ida);
@@ -153,6 +173,9 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
         return bad("split point " + fmt(atM) + " m lies outside wall " + id + " (0.05.." + fmt(len - 0.05) + " m)");
     for (const Opening& o : s.openings)
         if (o.wall == id && atM > o.u0 && atM < o.u1) return bad("split point " + fmt(atM) + " m of wall " + id + " lies inside opening " + o.id);
+    for (const Molding& g : s.moldings)
+        if (g.wall == id && g.kind == MoldingKind::Architrave && atM > g.u0 && atM < g.u1)
+            return bad("split point " + fmt(atM) + " m of wall " + id + " lies inside architrave " + g.id);
     const Eigen::Vector2d d = direction(*w), cut = w->start + d * atM;
     Wall first = *w, second = *w;
     first.id = id + ".1";
@@ -179,6 +202,35 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
             o.seenU1 -= atM;
         }
     }
+    // An architrave goes with its opening; a run across the cut becomes two runs, untagged (the
+    // tag described the whole run).
+    std::vector<Molding> pieces;
+    for (Molding& g : s.moldings) {
+        if (g.wall != id) continue;
+        bool toSecond = g.u0 >= atM;
+        if (g.kind == MoldingKind::Architrave) {
+            if (const Opening* o = findOpening(s, g.opening)) toSecond = o->wall == second.id;
+        } else if (g.u0 < atM && g.u1 > atM) {
+            Molding rest = g;
+            rest.id = g.id + ".2";
+            rest.wall = second.id;
+            rest.u0 = 0;
+            rest.u1 = g.u1 - atM;
+            rest.lengthM = rest.u1;
+            rest.tag.clear();
+            rest.hiddenM = std::min(g.hiddenM, rest.lengthM);
+            pieces.push_back(rest);
+            g.id += ".1";
+            g.u1 = atM;
+            g.lengthM = atM - g.u0;
+            g.tag.clear();
+            g.hiddenM = std::min(g.hiddenM, g.lengthM);
+            toSecond = false;
+        }
+        g.wall = toSecond ? second.id : first.id;
+        if (toSecond) { g.u0 -= atM; g.u1 -= atM; }
+    }
+    s.moldings.insert(s.moldings.end(), pieces.begin(), pieces.end());
     const auto pos = std::size_t(w - s.walls.data());
     s.labelImages.erase(id);
     s.walls[pos] = std::move(first);
@@ -200,6 +252,16 @@ Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
     if (!(c.z0 >= -tol && c.z1 <= w->heightM + tol && c.z1 - c.z0 >= 0.01))
         return bad("opening " + c.element + ": " + fmt(c.z0) + ".." + fmt(c.z1) + " m does not fit the wall's height (0.." +
                    fmt(w->heightM) + " m)");
+    for (Molding& g : s.moldings) {
+        if (g.opening != o->id) continue;
+        // The frame keeps the width of each side as it was.
+        g.u0 = c.u0 - (o->u0 - g.u0);
+        g.u1 = c.u1 + (g.u1 - o->u1);
+        g.z1 = c.z1 + (g.z1 - o->z1);
+        const bool underSill = g.z0 < o->z0; // a window's frame has four sides, a door's three
+        g.z0 = underSill ? c.z0 - (o->z0 - g.z0) : c.z0;
+        g.lengthM += 2 * ((c.z1 - c.z0) - (o->z1 - o->z0)) + (underSill ? 2.0 : 1.0) * ((c.u1 - c.u0) - (o->u1 - o->u0));
+    }
     o->u0 = c.u0;
     o->u1 = c.u1;
     o->z0 = c.z0;
@@ -217,6 +279,7 @@ std::string_view toString(StructureCorrection::Kind k) {
     case StructureCorrection::Kind::MergeWalls: return "merge-walls";
     case StructureCorrection::Kind::SplitWall: return "split-wall";
     case StructureCorrection::Kind::EditOpening: return "edit-opening";
+    case StructureCorrection::Kind::DeleteMolding: return "delete-molding";
     }
     return "?";
 }
@@ -229,6 +292,7 @@ std::string describe(const StructureCorrection& c) {
     case StructureCorrection::Kind::SplitWall: return "Split wall " + c.element + " at " + fmt(c.splitAtM) + " m";
     case StructureCorrection::Kind::EditOpening:
         return "Edit opening " + c.element + " (" + fmt(c.u1 - c.u0) + " x " + fmt(c.z1 - c.z0) + " m)";
+    case StructureCorrection::Kind::DeleteMolding: return "Delete molding " + c.element;
     }
     return {};
 }
@@ -242,6 +306,7 @@ Status applyCorrection(model::StructureSection& s, const StructureCorrection& c)
     case StructureCorrection::Kind::MergeWalls: st = mergeWalls(copy, c.element, c.other); break;
     case StructureCorrection::Kind::SplitWall: st = splitWall(copy, c.element, c.splitAtM); break;
     case StructureCorrection::Kind::EditOpening: st = editOpening(copy, c); break;
+    case StructureCorrection::Kind::DeleteMolding: st = deleteMolding(copy, c.element); break;
     }
     if (!st) return st;
     s = std::move(copy);
@@ -263,6 +328,12 @@ const structure::Wall* findWall(const model::StructureSection& s, const std::str
 const structure::Opening* findOpening(const model::StructureSection& s, const std::string& id) {
     for (const auto& o : s.openings)
         if (o.id == id) return &o;
+    return nullptr;
+}
+
+const structure::Molding* findMolding(const model::StructureSection& s, const std::string& id) {
+    for (const auto& m : s.moldings)
+        if (m.id == id) return &m;
     return nullptr;
 }
 

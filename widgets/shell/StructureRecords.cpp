@@ -19,20 +19,17 @@ using structure::CellLabel;
 
 namespace {
 
-constexpr std::array kElementTypes = {"structure", "floor", "ceiling", "wall", "opening", "column"};
+constexpr std::array kElementTypes = {"structure", "floor", "ceiling", "wall", "opening", "column", "molding"};
 // Record ids: fixed for the room-level records, a block per element kind.
 constexpr std::int64_t kStructureId = 1, kFloorId = 2, kCeilingId = 3, kWallBase = 1000, kOpeningBase = 100000,
-                       kColumnBase = 200000;
+                       kColumnBase = 200000, kMoldingBase = 300000;
 
 bool isStructureType(const std::string& t) {
     return std::find(kElementTypes.begin(), kElementTypes.end(), t) != kElementTypes.end();
 }
 
 bool isCorrectionType(const std::string& t) {
-    using K = StructureCorrection::Kind;
-    for (K k : {K::DeleteWall, K::DeleteOpening, K::MergeWalls, K::SplitWall, K::EditOpening})
-        if (toString(k) == t) return true;
-    return false;
+    return std::any_of(std::begin(kCorrectionKinds), std::end(kCorrectionKinds), [&](auto k) { return toString(k) == t; });
 }
 
 json labelsToJson(const structure::LabelImage& l) {
@@ -83,7 +80,7 @@ json correctionToJson(const StructureCorrection& c) {
 bool correctionFromJson(const std::string& type, const json& j, StructureCorrection& c) {
     using K = StructureCorrection::Kind;
     bool known = false;
-    for (K k : {K::DeleteWall, K::DeleteOpening, K::MergeWalls, K::SplitWall, K::EditOpening})
+    for (K k : kCorrectionKinds)
         if (toString(k) == type) { c.kind = k; known = true; }
     if (!known || !j.is_object() || !j.value("element", json()).is_string()) return false;
     c.element = j["element"].get<std::string>();
@@ -136,6 +133,10 @@ void StructureCollection::saveTo(project::ProjectContent& content) const {
         add(kOpeningBase + std::int64_t(i), "opening", all["openings"][i]);
     }
     for (std::size_t i = 0; i < s.columns.size(); ++i) add(kColumnBase + std::int64_t(i), "column", all["columns"][i]);
+    for (std::size_t i = 0; i < s.moldings.size(); ++i) {
+        recordOf[s.moldings[i].id] = kMoldingBase + std::int64_t(i);
+        add(kMoldingBase + std::int64_t(i), "molding", all["moldings"][i]);
+    }
     std::int64_t next = 1;
     for (const auto& c : state_.corrections) {
         const auto it = recordOf.find(c.element);
@@ -146,7 +147,7 @@ void StructureCollection::saveTo(project::ProjectContent& content) const {
 }
 
 void StructureCollection::loadFrom(const project::ProjectContent& content) {
-    json all = {{"walls", json::array()}, {"openings", json::array()}, {"columns", json::array()}};
+    json all = {{"walls", json::array()}, {"openings", json::array()}, {"columns", json::array()}, {"moldings", json::array()}};
     std::vector<structure::LabelImage> labels;
     std::vector<std::pair<std::int64_t, const project::JsonRecord*>> records;
     for (const auto& r : content.elements)
