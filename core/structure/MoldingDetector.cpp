@@ -23,6 +23,7 @@ constexpr double kEdgeSkipM = 0.02;  // the first bin beside the floor or ceilin
 constexpr double kInsideM = 0.06;    // how far an opening's frame strips reach into the opening
 constexpr double kMinIncidenceCos = 0.5; // returns more than 60 deg off the wall's normal are left out
 constexpr double kMinProfileM = 0.03;
+constexpr double kMaxSpreadOfDepth = 0.6; // interquartile range of a face's offsets, over its depth
 constexpr double kMinRunM = 0.1;     // a skirting return beside a door frame is ~0.3 m; shorter is noise
 constexpr std::size_t kMinBinPoints = 3;
 
@@ -71,6 +72,14 @@ Profile profileOf(const std::vector<StripPoint>& pts, double s0, double s1, doub
     if (proud.size() < kMinBinPoints) return {};
     Profile r;
     r.depthM = median(proud);
+    // A face stands proud by one depth, give or take the noise. A horizontal surface meeting the
+    // wall (a ceiling that sags towards it, a floor that is not flat) also has returns in front of
+    // the plane, but spread over the whole on-plane band, with a median that looks like a depth.
+    std::nth_element(proud.begin(), proud.begin() + std::ptrdiff_t(proud.size() / 4), proud.end());
+    const double q1 = proud[proud.size() / 4];
+    std::nth_element(proud.begin(), proud.begin() + std::ptrdiff_t(3 * proud.size() / 4), proud.end());
+    const double q3 = proud[3 * proud.size() / 4];
+    if (q3 - q1 > kMaxSpreadOfDepth * r.depthM) return {};
     const double half = 0.5 * r.depthM;
     auto crossing = [&](int below, int above) { // below: median < half, above: >= half
         const double mb = med[std::size_t(below)], ma = med[std::size_t(above)];

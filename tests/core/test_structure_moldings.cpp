@@ -172,6 +172,15 @@ TEST(MoldingDetector, DegenerateInputGivesNoMoldingAndNoError) {
     for (auto& q : flat.cloud.positions) q.y() = 0;
     EXPECT_TRUE(detail::detectMoldings(std::span<const Scan>(&flat, 1), StructureParams{}, h.r, TaskContext{}));
     EXPECT_TRUE(h.r.moldings.empty());
+    // A flat wall meeting a horizontal surface that the floor fit does not follow (PCL's real
+    // room_scan2 showed one under its ceiling): its returns in front of the wall are spread over
+    // the whole band, with a median that looks like a depth. Not a molding.
+    Scan ledge = flat;
+    for (double u = 0.0025; u < 4; u += 0.005)
+        for (double o = 0.001; o < 0.03; o += 0.001)
+            for (double v = 0.021; v < 0.07; v += 0.005) ledge.cloud.positions.emplace_back(float(u), float(o), float(v));
+    EXPECT_TRUE(detail::detectMoldings(std::span<const Scan>(&ledge, 1), StructureParams{}, h.r, TaskContext{}));
+    EXPECT_TRUE(h.r.moldings.empty()) << toString(h.r.moldings.front().kind) << " depth " << h.r.moldings.front().depthM;
 }
 
 TEST(Moldings, OffByParameterFindsNone) {
