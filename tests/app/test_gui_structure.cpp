@@ -309,6 +309,17 @@ TEST_F(GuiStructure, MoldingsAreListedDrawnTaggedAndDeletedWithUndo) {
     EXPECT_EQ(stack()->command(stack()->index() - 1)->text(), QStringLiteral("Delete molding ") + QString::fromStdString(g.id));
     stack()->undo();
     EXPECT_EQ(jsonOf(structure()->current()), jsonOf(before));
+    // For the report: the overlays alone, an architrave selected.
+    for (const auto& a : before.moldings)
+        if (a.kind == scantag::structure::MoldingKind::Architrave) panel()->selectElement(QString::fromStdString(a.id));
+    auto* view = win_->view();
+    for (std::size_t k = 0; k < 3; ++k) view->setScanVisible(k, false);
+    view->setMarkersVisible(false);
+    view->viewFront();
+    showStructureDock();
+    saveScreenshot(*win_, "moldings-front.png");
+    for (std::size_t k = 0; k < 3; ++k) view->setScanVisible(k, true);
+    view->setMarkersVisible(true);
 }
 
 TEST_F(GuiStructure, ClickingAWallInTheViewSelectsIt) {

@@ -103,8 +103,11 @@ void StructureEditBox::setSelection(const std::vector<const structure::Wall*>& w
         hint_->setText(tr("Wall %1: delete it, or split it. Ctrl+click a second wall to merge.").arg(QString::fromStdString(walls[0]->id)));
     else if (opening && walls.empty())
         hint_->setText(tr("Opening %1: delete it, or set its rectangle.").arg(QString::fromStdString(opening->id)));
+    else if (molding && walls.empty() && !opening)
+        hint_->setText(tr("Molding %1 (%2): delete it if it is not one.")
+                           .arg(QString::fromStdString(molding->id), QString::fromUtf8(structure::toString(molding->kind).data())));
     else
-        hint_->setText(tr("Select a wall or an opening to correct it."));
+        hint_->setText(tr("Select a wall, an opening or a molding to correct it."));
 }
 
 } // namespace scantag::widgets
