@@ -31,12 +31,14 @@ constexpr std::size_t kMinBinPoints = 3;
 // it stands proud of the wall's reference plane.
 struct StripPoint { float s, t, o; };
 
-double median(std::vector<float>& v) {
+// The q-quantile of v (reorders v); NaN when v is empty.
+double quantile(std::vector<float>& v, double q) {
     if (v.empty()) return std::nan("");
-    const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
+    const auto at = v.begin() + std::ptrdiff_t(std::min(v.size() - 1, std::size_t(q * double(v.size()))));
+    std::nth_element(v.begin(), at, v.end());
+    return *at;
 }
+double median(std::vector<float>& v) { return quantile(v, 0.5); }
 
 struct Profile { bool found = false; double innerM = 0, outerM = 0, depthM = 0; };
 
@@ -75,11 +77,7 @@ Profile profileOf(const std::vector<StripPoint>& pts, double s0, double s1, doub
     // A face stands proud by one depth, give or take the noise. A horizontal surface meeting the
     // wall (a ceiling that sags towards it, a floor that is not flat) also has returns in front of
     // the plane, but spread over the whole on-plane band, with a median that looks like a depth.
-    std::nth_element(proud.begin(), proud.begin() + std::ptrdiff_t(proud.size() / 4), proud.end());
-    const double q1 = proud[proud.size() / 4];
-    std::nth_element(proud.begin(), proud.begin() + std::ptrdiff_t(3 * proud.size() / 4), proud.end());
-    const double q3 = proud[3 * proud.size() / 4];
-    if (q3 - q1 > kMaxSpreadOfDepth * r.depthM) return {};
+    if (quantile(proud, 0.75) - quantile(proud, 0.25) > kMaxSpreadOfDepth * r.depthM) return {};
     const double half = 0.5 * r.depthM;
     auto crossing = [&](int below, int above) { // below: median < half, above: >= half
         const double mb = med[std::size_t(below)], ma = med[std::size_t(above)];

@@ -68,26 +68,25 @@ StructureScene StructureViewLink::sceneFor(const model::StructureSection& s) {
                                  {w.start.x(), w.start.y(), top}},
                                 rgbOf(sc::kWall), 0.22});
     }
+    // A point of wall w's plane, `inset` into the room: u along the wall, z above the floor.
+    auto onWall = [zf](const structure::Wall& w, double inset) {
+        const Eigen::Vector2d d = (w.end - w.start).normalized(), n(-d.y(), d.x()), a = w.start;
+        return [=](double u, double z) {
+            const Eigen::Vector2d p = a + d * u + n * inset;
+            return Eigen::Vector3d(p.x(), p.y(), zf + z);
+        };
+    };
     for (const auto& o : s.openings) {
         const structure::Wall* w = findWall(s, o.wall);
         if (!w) continue;
-        const Eigen::Vector2d d = (w->end - w->start).normalized(), n(-d.y(), d.x());
-        auto at = [&](double u, double z) {
-            const Eigen::Vector2d p = w->start + d * u + n * kFrameInsetM;
-            return Eigen::Vector3d(p.x(), p.y(), zf + z);
-        };
+        const auto at = onWall(*w, kFrameInsetM);
         scene.shapes.push_back({QString::fromStdString(o.id), Style::Frame,
                                 {at(o.u0, o.z0), at(o.u1, o.z0), at(o.u1, o.z1), at(o.u0, o.z1)}, rgbOf(sc::opening(o.kind)), 1.0});
     }
     for (const auto& m : s.moldings) {
         const structure::Wall* w = findWall(s, m.wall);
         if (!w) continue;
-        const Eigen::Vector2d d = (w->end - w->start).normalized(), n(-d.y(), d.x());
-        // On the molding's face, in front of the wall's patch.
-        auto at = [&](double u, double z) {
-            const Eigen::Vector2d p = w->start + d * u + n * m.depthM;
-            return Eigen::Vector3d(p.x(), p.y(), zf + z);
-        };
+        const auto at = onWall(*w, m.depthM); // on the molding's face, in front of the wall's patch
         auto strip = [&](double u0, double u1, double z0, double z1) {
             if (u1 - u0 <= 0 || z1 - z0 <= 0) return;
             scene.shapes.push_back({QString::fromStdString(m.id), Style::Patch, {at(u0, z0), at(u1, z0), at(u1, z1), at(u0, z1)},
