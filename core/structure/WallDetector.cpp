@@ -57,6 +57,13 @@ double signedArea(const std::vector<Eigen::Vector2d>& poly) {
 
 // Vertical plane fit to the points near a side: the mode of the signed distances first (the wall
 // face outnumbers posters, curtains and door leaves), then PCA in plan within a shrinking band.
+// The top-view line can stand in front of the wall it bounds: a bulkhead or a sagging ceiling
+// meets the near-ceiling band there (PCL's room_scan1 has its end wall 12 cm behind such a line).
+// Nothing in a room stands behind its walls, so a surface up to kDeepBehindM behind the line
+// that clearly outnumbers everything near the line is the wall; "clearly", because a closed door
+// leaf set back in a short wall is also behind the face and may come close.
+constexpr double kDeepBehindM = 0.2;
+constexpr double kDeepModeRatio = 2.0;
 bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double zLo, double zHi,
              const StructureParams& p, Line2& line, double& rms, std::size_t& count) {
     const Eigen::Vector2d dir = (b - a).normalized();
@@ -71,21 +78,23 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         const double u = dir.dot(xy - a);
         if (u < endGap || u > len - endGap) continue;
         const double d = line.dist(xy);
-        if (std::abs(d) > p.wallAssignM) continue;
+        if (d > p.wallAssignM || d < -std::max(p.wallAssignM, kDeepBehindM)) continue;
         pts.push_back(xy);
         sd.push_back(d);
     }
     if (pts.size() < 20) return false;
-    const double bin = 0.005;
-    const int nb = int(std::ceil(2 * p.wallAssignM / bin)) + 1;
+    const double bin = 0.005, lo = -std::max(p.wallAssignM, kDeepBehindM);
+    const int nb = int(std::ceil((p.wallAssignM - lo) / bin)) + 1, nearFrom = int((-p.wallAssignM - lo) / bin);
     std::vector<int> hist(std::size_t(nb), 0);
-    for (double d : sd) ++hist[std::size_t(std::clamp(int((d + p.wallAssignM) / bin), 0, nb - 1))];
-    int bestBin = 0, bestCount = -1;
+    for (double d : sd) ++hist[std::size_t(std::clamp(int((d - lo) / bin), 0, nb - 1))];
+    int nearBin = nearFrom, nearCount = -1, deepBin = 0, deepCount = -1;
     for (int i = 0; i < nb; ++i) {
         const int s = hist[std::size_t(i)] + (i > 0 ? hist[std::size_t(i - 1)] : 0) + (i + 1 < nb ? hist[std::size_t(i + 1)] : 0);
-        if (s > bestCount) { bestCount = s; bestBin = i; }
+        int& best = i >= nearFrom ? nearCount : deepCount;
+        if (s > best) { best = s; (i >= nearFrom ? nearBin : deepBin) = i; }
     }
-    line.c -= (bestBin + 0.5) * bin - p.wallAssignM;
+    const int bestBin = deepCount > kDeepModeRatio * nearCount ? deepBin : nearBin;
+    line.c -= (bestBin + 0.5) * bin + lo;
     for (double band : {2.0 * p.wallFitM, p.wallFitM, p.wallFitM}) {
         Eigen::Vector2d sum = Eigen::Vector2d::Zero();
         Eigen::Matrix2d sq = Eigen::Matrix2d::Zero();
