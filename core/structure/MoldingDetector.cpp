@@ -7,10 +7,9 @@
 // an edge, a wardrobe stands too far out to be on the plane at all.
 #include "core/structure/Stages.h"
 
-#include "core/structure/Parallel.h"
+#include "core/structure/WallReturns.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 
 namespace scantag::structure::detail {
@@ -104,12 +103,6 @@ Profile profileOf(const std::vector<StripPoint>& pts, double s0, double s1, doub
     return r;
 }
 
-struct Frame {
-    const Wall* wall;
-    Eigen::Vector2d a, e;
-    double len;
-};
-
 // A wall's on-plane points as (u, height above floor, offset into the room).
 struct PlanePoint { float u, v, below, o; }; // below: distance under the ceiling plane
 
@@ -118,7 +111,7 @@ struct PlanePoint { float u, v, below, o; }; // below: distance under the ceilin
 // strips where a molding can be (beside floor, ceiling and openings) are kept, plus every 16th
 // point of the rest for the wall's own zero, so memory stays a fraction of the scans'.
 std::vector<std::vector<PlanePoint>> planePoints(std::span<const Scan> scans, const StructureResult& out,
-                                                 const std::vector<Frame>& frames, const StructureParams& p, const TaskContext& ctx) {
+                                                 const std::vector<WallFrame>& frames, const StructureParams& p, const TaskContext& ctx) {
     // Wide enough for the deepest molding looked for, never narrower than the labeller's plane.
     const double tol = std::max(p.labelOnPlaneM, p.moldingMaxDepthM + 0.005), reach = p.moldingMaxProfileM + kInsideM, height = out.ceiling.z - out.floor.z;
     struct Zone { double u0, u1, v0, v1; };
@@ -126,44 +119,18 @@ std::vector<std::vector<PlanePoint>> planePoints(std::span<const Scan> scans, co
     for (std::size_t w = 0; w < frames.size(); ++w)
         for (const Opening& o : out.openings)
             if (o.wall == frames[w].wall->id) zones[w].push_back({o.u0 - reach, o.u1 + reach, o.z0 - reach, o.z1 + reach});
-    const int nt = std::max(1, p.threads);
-    std::vector<std::vector<PlanePoint>> per(frames.size());
-    for (const Scan& scan : scans) {
-        if (ctx.cancelled()) return per;
-        const Eigen::Matrix3d R = scan.worldFromScan.linear();
-        const Eigen::Vector3d t = scan.worldFromScan * scan.cloud.origin, eye = scan.scannerInWorld();
-        const auto& pos = scan.cloud.positions;
-        std::vector<std::vector<std::vector<PlanePoint>>> mine(std::size_t(nt), std::vector<std::vector<PlanePoint>>(frames.size()));
-        std::atomic<bool> stop{false};
-        parallelChunks(pos.size(), nt, [&](std::size_t b, std::size_t e, std::size_t k) {
-            for (std::size_t i = b; i < e; ++i) {
-                if (((i - b) & 0xffff) == 0 && ctx.cancelled()) { stop = true; return; }
-                const Eigen::Vector3d q = R * pos[i].cast<double>() + t;
-                const double v = out.floor.heightAbove(q), below = -out.ceiling.heightAbove(q);
-                if (!(v >= 0 && below >= 0)) continue; // floor and ceiling returns themselves, and NaN
-                for (std::size_t w = 0; w < frames.size(); ++w) {
-                    const Wall& wall = *frames[w].wall;
-                    const double o = wall.plane.x() * q.x() + wall.plane.y() * q.y() + wall.plane.w();
-                    if (std::abs(o) > tol) continue;
-                    const double u = frames[w].e.dot(q.head<2>() - frames[w].a);
-                    if (u < 0 || u > frames[w].len) continue;
-                    // Grazing returns are smeared along the wall by their range noise, and the wall
-                    // just past a strip's far edge lies in the strip's shadow for them, so nothing
-                    // offsets the smear: they would move every edge outward by millimetres.
-                    const Eigen::Vector3d ray = q - eye;
-                    if (std::abs(wall.plane.x() * ray.x() + wall.plane.y() * ray.y()) < kMinIncidenceCos * ray.norm()) continue;
-                    bool keep = v < reach || below < reach || (i & 15) == 0;
-                    for (std::size_t z = 0; z < zones[w].size() && !keep; ++z)
-                        keep = u > zones[w][z].u0 && u < zones[w][z].u1 && v > zones[w][z].v0 && v < zones[w][z].v1;
-                    if (keep && v <= height) mine[k][w].push_back({float(u), float(v), float(below), float(o)});
-                }
-            }
-        });
-        if (stop) return per;
-        for (auto& m : mine)
-            for (std::size_t w = 0; w < frames.size(); ++w) per[w].insert(per[w].end(), m[w].begin(), m[w].end());
-    }
-    return per;
+    return gatherWallReturns<PlanePoint>(scans, frames, out, -tol, tol, p.threads, ctx, [&](std::size_t w, const WallReturn& r) -> std::optional<PlanePoint> {
+        // Grazing returns are smeared along the wall by their range noise, and the wall just past
+        // a strip's far edge lies in the strip's shadow for them, so nothing offsets the smear:
+        // they would move every edge outward by millimetres.
+        const Wall& wall = *frames[w].wall;
+        if (std::abs(wall.plane.x() * r.ray.x() + wall.plane.y() * r.ray.y()) < kMinIncidenceCos * r.ray.norm()) return std::nullopt;
+        bool keep = r.v < reach || r.below < reach || (r.index & 15) == 0;
+        for (std::size_t z = 0; z < zones[w].size() && !keep; ++z)
+            keep = r.u > zones[w][z].u0 && r.u < zones[w][z].u1 && r.v > zones[w][z].v0 && r.v < zones[w][z].v1;
+        if (!keep || r.v > height) return std::nullopt;
+        return PlanePoint{float(r.u), float(r.v), float(r.below), float(r.o)};
+    });
 }
 
 // The runs along t of a strip [0, widthM) where it stands proud by at least half its depth.
@@ -224,11 +191,7 @@ Status detectMoldings(std::span<const Scan> scans, const StructureParams& p, Str
     if (!p.detectMoldings || out.walls.empty()) return {};
     if (!(p.moldingMinDepthM < p.moldingMaxDepthM))
         return makeError(ErrorCode::InvalidArgument, "structure: molding_min_depth_m must be below molding_max_depth_m");
-    std::vector<Frame> frames;
-    for (const Wall& w : out.walls) {
-        const double len = (w.end - w.start).norm();
-        frames.push_back({&w, w.start, (w.end - w.start) / len, len});
-    }
+    const std::vector<WallFrame> frames = wallFrames(out);
     const auto pts = planePoints(scans, out, frames, p, ctx);
     if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: moldings cancelled");
     const double maxW = p.moldingMaxProfileM, minD = p.moldingMinDepthM;
