@@ -161,6 +161,7 @@ set(core_structure_sources
   structure/WallDetector.cpp
   structure/OccupancyLabeller.cpp
   structure/OpeningDetector.cpp
+  structure/OpeningEdges.cpp
   structure/MoldingDetector.cpp
   structure/ColumnDetector.cpp
   structure/TagRefinement.cpp

@@ -210,11 +210,8 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
     for (std::size_t i = 0; i < out.openings.size(); ++i) {
         Opening& o = out.openings[i];
         o.id = "O" + std::to_string(i + 1);
-        const Wall* wall = nullptr;
-        for (const Wall& w : out.walls) if (w.id == o.wall) wall = &w;
-        const Eigen::Vector2d e = (wall->end - wall->start).normalized();
-        const Eigen::Vector2d xy = wall->start + 0.5 * (o.u0 + o.u1) * e;
-        o.centre = Eigen::Vector3d(xy.x(), xy.y(), out.floor.z + 0.5 * (o.z0 + o.z1));
+        for (const Wall& w : out.walls)
+            if (w.id == o.wall) placeOpening(o, w, out.floor.z);
     }
     return {};
 }

@@ -49,6 +49,10 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
 Status detectColumns(const Cloud& cloud, const std::vector<TopViewIsland>& islands, const StructureParams& p,
                      StructureResult& out);
 
+// Stage 5a: the openings' firm edges moved onto their reveals, measured on the scans'
+// full-resolution returns just behind each wall's face (OpeningEdges.cpp).
+Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx);
+
 // Stage 5b: skirting boards, crown moldings and architraves, as strips standing proud of the wall
 // plane beside the floor, the ceiling and each opening, measured on the scans' full-resolution
 // points (after the openings took their tags, so an architrave is looked for around the tagged

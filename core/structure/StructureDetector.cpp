@@ -113,6 +113,9 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         out.times.openingsS = since(t0);
         if (ctx.cancelled()) return cancelled();
         t0 = Clock::now();
+        if (auto st = detail::refineOpeningEdges(scans, p, out, ctx); !st) return st.error();
+        out.times.openingEdgesS = since(t0);
+        t0 = Clock::now();
         if (auto st = detail::detectColumns(merged->cloud, islands, p, out); !st) return st.error();
         out.times.columnsS = since(t0);
         ctx.report(0.95);

@@ -17,6 +17,11 @@ std::string_view toString(OpeningKind k) {
     return "?";
 }
 
+void placeOpening(Opening& o, const Wall& w, double floorZ) {
+    const Eigen::Vector2d p = w.start + (w.end - w.start).normalized() * (0.5 * (o.u0 + o.u1));
+    o.centre = Eigen::Vector3d(p.x(), p.y(), floorZ + 0.5 * (o.z0 + o.z1));
+}
+
 std::string_view toString(MoldingKind k) {
     switch (k) {
     case MoldingKind::Skirting: return "skirting";

@@ -75,6 +75,10 @@ struct Opening {
     std::string tag;
 };
 
+// An opening's centre follows its rectangle: on the wall's line, halfway up (floorZ: the floor's
+// height, which the rectangle's z are measured from).
+void placeOpening(Opening& o, const Wall& w, double floorZ);
+
 // A molding is a strip standing proud of a wall: a skirting board along the floor, a crown molding
 // along the ceiling, or an architrave framing an opening (Valero et al. 2011, ref. [29] of 000).
 enum class MoldingKind { Skirting, Crown, Architrave };
@@ -124,8 +128,8 @@ enum class PointUse : std::uint8_t { Free = 0, Floor, Ceiling, Wall, Column, Out
 
 struct StageTimes {
     double preprocessS = 0, voxelS = 0, outliersS = 0; // preprocess = voxel + outliers
-    double floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, moldingsS = 0, columnsS = 0, tagsS = 0;
-    double totalS() const { return preprocessS + floorCeilingS + wallsS + labellingS + openingsS + moldingsS + columnsS + tagsS; }
+    double floorCeilingS = 0, wallsS = 0, labellingS = 0, openingsS = 0, openingEdgesS = 0, moldingsS = 0, columnsS = 0, tagsS = 0;
+    double totalS() const { return preprocessS + floorCeilingS + wallsS + labellingS + openingsS + openingEdgesS + moldingsS + columnsS + tagsS; }
 };
 
 struct StructureResult {

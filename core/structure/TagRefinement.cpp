@@ -200,10 +200,7 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
         }
         o.tag = t.epc;
         for (const Wall& w : out.walls)
-            if (w.id == o.wall) {
-                const Eigen::Vector2d xy = w.start + 0.5 * (o.u0 + o.u1) * (w.end - w.start).normalized();
-                o.centre = Eigen::Vector3d(xy.x(), xy.y(), out.floor.z + 0.5 * (o.z0 + o.z1));
-            }
+            if (w.id == o.wall) placeOpening(o, w, out.floor.z);
         out.tags.push_back(r);
         openingTagDone[pr.tag] = true;
     }

@@ -76,5 +76,5 @@ add_dependencies(test_core_project project_crash_child)
 
 # --- structure (h-struct): detection on simulated rooms, voxel grid, model.json section ---
 scantag_add_test(NAME test_core_structure LABEL core
-  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp test_structure_columns.cpp test_structure_real.cpp test_structure_moldings.cpp test_structure_walls.cpp
+  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp test_structure_columns.cpp test_structure_real.cpp test_structure_moldings.cpp test_structure_walls.cpp test_structure_opening_edges.cpp
   LIBS scantag::core)

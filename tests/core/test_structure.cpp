@@ -66,6 +66,35 @@ TEST_P(StructureOnRoom, OpeningsFoundWithTheirKindNoFalseOnes) {
     }
 }
 
+// Each firm edge on its own, without tags: on the reveal where a scanner sees it (to a few mm),
+// else from the label image (its boundary cell, to under two cm). Edges moved onto their reveals
+// were 0.5-1.5 cm inside the opening before (OpeningEdges.cpp).
+TEST_P(StructureOnRoom, FirmOpeningEdgesLieWithinMillimetresOfTheTruth) {
+    const auto& truth = truthOf(GetParam());
+    const auto& r = detected(GetParam(), false);
+    int onReveal = 0, edges = 0;
+    for (const auto& to : truth.openings) {
+        const Opening* o = testing::matchOpening(r, to);
+        ASSERT_NE(o, nullptr) << to.id;
+        const Wall* w = nullptr;
+        for (const Wall& x : r.walls) if (x.id == o->wall) w = &x;
+        ASSERT_NE(w, nullptr);
+        const double uc = (to.centre.head<2>() - w->start).dot((w->end - w->start).normalized());
+        const double err[4] = {o->u0 - (uc - 0.5 * to.widthM), o->u1 - (uc + 0.5 * to.widthM), o->z0 - to.sillM,
+                               o->z1 - (to.sillM + to.heightM)};
+        const bool firm[4] = {o->firmLeft, o->firmRight, o->firmBottom && to.type != sim::OpeningType::Door, o->firmTop};
+        const char* name[4] = {"left", "right", "bottom", "top"};
+        for (int k = 0; k < 4; ++k) {
+            if (!firm[k]) continue;
+            ++edges;
+            onReveal += std::abs(err[k]) < 0.004;
+            EXPECT_LT(std::abs(err[k]), 0.02) << to.id << " " << name[k];
+        }
+    }
+    // Most reveals face some scanner; the rest keep the label image's estimate.
+    EXPECT_GE(onReveal, edges * 3 / 4) << onReveal << " of " << edges << " firm edges within 4 mm";
+}
+
 TEST_P(StructureOnRoom, TagsSnapOpeningsToTheirSizeAndGiveEpcs) {
     const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), true);

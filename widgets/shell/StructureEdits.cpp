@@ -43,12 +43,6 @@ void setLine(Wall& w, const Eigen::Vector2d& start, const Eigen::Vector2d& end) 
     w.plane = Eigen::Vector4d(n.x(), n.y(), 0.0, -n.dot(start));
 }
 
-// An opening's centre follows its rectangle: on the wall line, halfway up.
-void placeOpening(Opening& o, const Wall& w, double floorZ) {
-    const Eigen::Vector2d p = w.start + direction(w) * (0.5 * (o.u0 + o.u1));
-    o.centre = Eigen::Vector3d(p.x(), p.y(), floorZ + 0.5 * (o.z0 + o.z1));
-}
-
 // Columns [c0, c1) of a label image.
 LabelImage cropColumns(const LabelImage& img, int c0, int c1) {
     LabelImage out;

@@ -158,10 +158,11 @@ int main(int argc, char** argv) {
         std::printf("walls         %6.3f\n", tm.wallsS);
         std::printf("labelling     %6.3f\n", tm.labellingS);
         std::printf("openings      %6.3f\n", tm.openingsS);
+        std::printf("opening edges %6.3f  (full-resolution reveals)\n", tm.openingEdgesS);
         std::printf("moldings      %6.3f  (%zu found)\n", tm.moldingsS, res->moldings.size());
         std::printf("columns       %6.3f\n", tm.columnsS);
         std::printf("total         %6.3f  (paper: 31.57 s for all walls of a 30-40 M point room)\n", total);
-        std::printf("walls..openings after preprocessing: %.3f s\n", tm.floorCeilingS + tm.wallsS + tm.labellingS + tm.openingsS);
+        std::printf("walls..openings after preprocessing: %.3f s\n", tm.floorCeilingS + tm.wallsS + tm.labellingS + tm.openingsS + tm.openingEdgesS);
         std::printf("TABLE points %zu voxels %zu | voxel %.3f outliers %.3f floor %.3f walls %.3f labels %.3f openings %.3f columns %.3f | "
                     "total %.3f\n",
                     res->inputPoints, res->cloud.size(), tm.voxelS, tm.outliersS, tm.floorCeilingS, tm.wallsS, tm.labellingS,

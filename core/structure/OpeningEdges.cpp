@@ -1,0 +1,137 @@
+// An opening's firm edges, measured on the reveal. The label image places an edge inside its
+// 2 cm boundary cell by the share of rays that went through there, which leaves the openings
+// 0.5-1.5 cm narrower per edge than they are. The full-resolution returns show the edge itself:
+// the reveal (the face of the wall's thickness around the hole) is perpendicular to the wall and
+// starts at the edge, so its returns just behind the wall's face all lie on the edge line, within
+// the range noise, while the solid wall beside the edge has nothing behind its face at all.
+// What else can stand just behind the face is spread across the opening (a closed door's leaf,
+// from 5 cm back), or further back still (an open leaf, the space beyond), and so stays out of
+// the band used. An edge whose reveal is hidden from every scanner (it faces away from all of
+// them) keeps the label image's estimate.
+#include "core/structure/Stages.h"
+
+#include "core/structure/WallReturns.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scantag::structure::detail {
+
+namespace {
+
+// The band behind the wall's face where a return can only be the reveal: beyond four sigma of
+// 3 mm range noise, and in front of a closed door's leaf.
+constexpr double kRevealNearM = 0.012;
+constexpr double kRevealFarM = 0.045;
+constexpr double kBinM = 0.002;
+constexpr double kPeakHalfM = 0.005;      // reveal returns kept around the peak
+constexpr std::size_t kMinRevealPoints = 15;
+constexpr double kPeakOverBackground = 4; // the wall side's 'behind the face' level (a plane off by noise)
+
+enum class Side { Left, Right, Bottom, Top };
+
+// Where on the edge's normal s (positive into the opening, 0 at the current edge) the reveal
+// lies, or NaN. pts: s of the reveal-band returns with s in [-2 search, search].
+double revealOffset(std::vector<float>& pts, double searchM) {
+    if (pts.size() < kMinRevealPoints) return std::nan("");
+    const double lo = -2 * searchM;
+    const int bins = int(std::ceil((searchM - lo) / kBinM));
+    std::vector<int> h(std::size_t(bins), 0);
+    for (float s : pts) {
+        const int b = int(std::floor((s - lo) / kBinM));
+        if (b >= 0 && b < bins) ++h[std::size_t(b)];
+    }
+    auto window = [&](int b) { // three bins, 6 mm: the reveal's spread in s
+        int n = h[std::size_t(b)];
+        if (b > 0) n += h[std::size_t(b - 1)];
+        if (b + 1 < bins) n += h[std::size_t(b + 1)];
+        return n;
+    };
+    auto centre = [&](int b) { return lo + (b + 0.5) * kBinM; };
+    double background = 0;
+    int nb = 0;
+    for (int b = 0; b < bins && centre(b) < -searchM - kPeakHalfM; ++b, ++nb) background += window(b);
+    background = nb ? background / nb : 0.0;
+    const double need = std::max(double(kMinRevealPoints), kPeakOverBackground * std::max(1.0, background));
+    // The first peak from the wall's side: anything further in is behind the reveal's start.
+    for (int b = 0; b < bins; ++b) {
+        if (std::abs(centre(b)) > searchM) continue;
+        const int n = window(b);
+        if (n < need || (b > 0 && window(b - 1) > n) || (b + 1 < bins && window(b + 1) > n)) continue;
+        std::vector<float> near;
+        for (float s : pts)
+            if (std::abs(s - centre(b)) <= kPeakHalfM) near.push_back(s);
+        const auto mid = near.begin() + std::ptrdiff_t(near.size() / 2);
+        std::nth_element(near.begin(), mid, near.end());
+        return *mid;
+    }
+    return std::nan("");
+}
+
+} // namespace
+
+Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx) {
+    if (out.openings.empty()) return {};
+    const std::vector<WallFrame> frames = wallFrames(out);
+    // Each firm edge's search strip: within `search` of the label image's edge across it, in the
+    // opening's middle along it (its corners are where two reveals and their shadows meet).
+    struct Strip { std::size_t opening; Side side; double search, a0, a1; };
+    std::vector<std::vector<Strip>> strips(frames.size());
+    for (std::size_t w = 0; w < frames.size(); ++w) {
+        const Wall& wall = *frames[w].wall;
+        const double search = std::max(0.03, 1.5 * wall.labels.cellM);
+        for (std::size_t i = 0; i < out.openings.size(); ++i) {
+            const Opening& o = out.openings[i];
+            if (o.wall != wall.id) continue;
+            const double mu = std::min(0.1, 0.2 * o.widthM()), mz = std::min(0.1, 0.2 * o.heightM());
+            if (o.firmLeft) strips[w].push_back({i, Side::Left, search, o.z0 + mz, o.z1 - mz});
+            if (o.firmRight) strips[w].push_back({i, Side::Right, search, o.z0 + mz, o.z1 - mz});
+            if (o.firmBottom && o.kind != OpeningKind::Door) strips[w].push_back({i, Side::Bottom, search, o.u0 + mu, o.u1 - mu});
+            if (o.firmTop) strips[w].push_back({i, Side::Top, search, o.u0 + mu, o.u1 - mu});
+        }
+    }
+    // s across the strip (into the opening) and whether the return is along it.
+    auto across = [&](const Strip& st, double u, double v, float& s) {
+        const Opening& o = out.openings[st.opening];
+        const bool vertical = st.side == Side::Left || st.side == Side::Right;
+        const double along = vertical ? v : u;
+        if (along < st.a0 || along > st.a1) return false;
+        const double x = st.side == Side::Left ? u - o.u0 : st.side == Side::Right ? o.u1 - u
+                       : st.side == Side::Bottom ? v - o.z0 : o.z1 - v;
+        if (x < -2 * st.search || x > st.search) return false;
+        s = float(x);
+        return true;
+    };
+    struct Hit { std::uint32_t strip; float s; };
+    const auto hits = gatherWallReturns<Hit>(scans, frames, out, -kRevealFarM, -kRevealNearM, p.threads, ctx,
+                                             [&](std::size_t w, const WallReturn& r) -> std::optional<Hit> {
+                                                 float s = 0;
+                                                 for (std::size_t k = 0; k < strips[w].size(); ++k)
+                                                     if (across(strips[w][k], r.u, r.v, s)) return Hit{std::uint32_t(k), s};
+                                                 return std::nullopt;
+                                             });
+    if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: opening edges cancelled");
+    for (std::size_t w = 0; w < frames.size(); ++w) {
+        std::vector<std::vector<float>> byStrip(strips[w].size());
+        for (const Hit& h : hits[w]) byStrip[h.strip].push_back(h.s);
+        for (std::size_t k = 0; k < strips[w].size(); ++k) {
+            const Strip& st = strips[w][k];
+            const double s = revealOffset(byStrip[k], st.search);
+            if (std::isnan(s)) continue;
+            // At a firm edge the wall is seen up to the edge, so the seen extent is the edge.
+            Opening& o = out.openings[st.opening];
+            switch (st.side) {
+            case Side::Left: o.u0 += s; o.seenU0 = o.u0; break;
+            case Side::Right: o.u1 -= s; o.seenU1 = o.u1; break;
+            case Side::Bottom: o.z0 += s; o.seenZ0 = o.z0; break;
+            case Side::Top: o.z1 -= s; o.seenZ1 = o.z1; break;
+            }
+        }
+    }
+    for (Opening& o : out.openings)
+        for (const WallFrame& f : frames)
+            if (f.wall->id == o.wall) placeOpening(o, *f.wall, out.floor.z);
+    return {};
+}
+
+} // namespace scantag::structure::detail
