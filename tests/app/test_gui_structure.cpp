@@ -26,6 +26,7 @@
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QTableView>
 #include <QPushButton>
 #include <QScreen>
 #include <QSignalSpy>
@@ -320,6 +321,33 @@ TEST_F(GuiStructure, MoldingsAreListedDrawnTaggedAndDeletedWithUndo) {
     saveScreenshot(*win_, "moldings-front.png");
     for (std::size_t k = 0; k < 3; ++k) view->setScanVisible(k, true);
     view->setMarkersVisible(true);
+}
+
+// The room's curtain hides one edge of a window from every scanner. The run had tags, which set
+// its size; without its tag the list and the edit box say which edge is hidden and the range the
+// width lies in.
+TEST_F(GuiStructure, AHiddenEdgeIsListedAsARangeAndNamedInTheEditBox) {
+    const auto before = structure()->state();
+    auto st = before;
+    scantag::structure::Opening* hidden = nullptr;
+    for (auto& o : st.detected.openings)
+        if (!o.firmLeft || !o.firmRight) hidden = &o;
+    ASSERT_NE(hidden, nullptr) << "the curtained window has no soft edge";
+    hidden->tag.clear();
+    const QString id = QString::fromStdString(hidden->id);
+    structure()->setState(st);
+    showStructureDock();
+    panel()->selectElement(id);
+    auto* m = panel()->listModel();
+    const int row = m->rowOf(id);
+    ASSERT_GE(row, 0);
+    const QString size = m->data(m->index(row, int(w::StructureColumn::Size)), Qt::DisplayRole).toString();
+    EXPECT_NE(size.indexOf(QStringLiteral("edge hidden: width ")), -1) << size.toStdString();
+    EXPECT_NE(m->data(m->index(row, 0), Qt::ToolTipRole).toString().indexOf(QStringLiteral("Set rectangle")), -1);
+    EXPECT_NE(panel()->editBox()->hintText().indexOf(QStringLiteral("edge hidden")), -1) << panel()->editBox()->hintText().toStdString();
+    panel()->list()->scrollTo(m->index(row, 0));
+    saveScreenshot(*win_, "hidden-edge.png");
+    structure()->setState(before);
 }
 
 TEST_F(GuiStructure, ClickingAWallInTheViewSelectsIt) {

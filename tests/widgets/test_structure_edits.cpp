@@ -3,6 +3,7 @@
 // change nothing, and the project records (label images run-length coded) round-trip exactly,
 // including a malformed image that is dropped rather than trusted.
 #include "core/model/StructureJson.h"
+#include "widgets/panels/StructureListModel.h"
 #include "widgets/shell/StructureCollection.h"
 #include "widgets/shell/StructureEdits.h"
 #include "HandMadeRoom.h"
@@ -221,4 +222,45 @@ TEST(StructureEdits, MoldingRecordsAndTheirDeletionRoundTrip) {
     EXPECT_EQ(b.current().moldings.size(), 4u);
     EXPECT_EQ(b.corrections(), a.corrections());
     EXPECT_EQ(jsonOf(b.current()), jsonOf(a.current()));
+}
+
+// An edge hidden by a curtain is a bound, not a measurement: the list says which edge and the
+// range the size lies in, until a tag sets the size or the operator's rectangle replaces it.
+TEST(StructureEdits, AHiddenEdgeIsShownAsARangeUntilATagOrAnEditSetsIt) {
+    auto s = scantag::testing::handMadeRoom();
+    auto& o = s.openings.front();
+    o.kind = structure::OpeningKind::Window;
+    o.z0 = o.seenZ0 = 0.9;
+    o.firmLeft = false;
+    o.seenU0 = 1.35; // seen through from 1.35 m; the box grew over the curtain to 1.0 m
+    EXPECT_EQ(openingUncertainty(o).toStdString(), "left edge hidden: width 0.55\u20130.90 m");
+    o.firmTop = false;
+    o.seenZ1 = 1.9;
+    EXPECT_EQ(openingUncertainty(o).toStdString(), "left, top edges hidden: width 0.55\u20130.90 m, height 1.00\u20131.20 m");
+
+    StructureCollection c;
+    StructureState st;
+    st.present = true;
+    st.detected = s;
+    c.setState(st);
+    StructureListModel list(&c);
+    const int row = list.rowOf(QStringLiteral("O1"));
+    ASSERT_GE(row, 0);
+    const QString size = list.data(list.index(row, int(StructureColumn::Size)), Qt::DisplayRole).toString();
+    EXPECT_NE(size.indexOf(QStringLiteral("left, top edges hidden")), -1) << size.toStdString();
+
+    // The operator's rectangle is measured: every edge firm, nothing hidden any more.
+    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
+    edit.u0 = 0.8, edit.u1 = 1.9, edit.z0 = 0.9, edit.z1 = 2.1;
+    ASSERT_TRUE(c.addCorrection(edit));
+    const auto* e = findOpening(c.current(), "O1");
+    EXPECT_TRUE(e->firmLeft && e->firmRight && e->firmBottom && e->firmTop);
+    EXPECT_DOUBLE_EQ(e->seenU0, 0.8);
+    EXPECT_TRUE(openingUncertainty(*e).isEmpty());
+    const QString after = list.data(list.index(list.rowOf(QStringLiteral("O1")), int(StructureColumn::Size)), Qt::DisplayRole).toString();
+    EXPECT_EQ(after.indexOf(QStringLiteral("hidden")), -1) << after.toStdString();
+
+    // A tag's size is no bound either.
+    o.tag = "3034257bf400010000000007";
+    EXPECT_TRUE(openingUncertainty(o).isEmpty());
 }

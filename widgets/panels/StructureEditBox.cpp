@@ -1,5 +1,7 @@
 #include "widgets/panels/StructureEditBox.h"
 
+#include "widgets/panels/StructureListModel.h"
+
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -27,6 +29,10 @@ StructureEditBox::StructureEditBox(QWidget* parent) : QWidget(parent) {
     hint_ = new QLabel(this);
     hint_->setWordWrap(true);
     hint_->setForegroundRole(QPalette::PlaceholderText);
+    // A wrapped label reports the height of one line to the layout, which then squeezes a hint of
+    // two or three lines (an opening with a hidden edge) into the rows around it.
+    hint_->setMinimumHeight(3 * hint_->fontMetrics().lineSpacing());
+    hint_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     v->addWidget(hint_);
 
     auto* buttons = new QHBoxLayout;
@@ -102,12 +108,19 @@ void StructureEditBox::setSelection(const std::vector<const structure::Wall*>& w
     else if (oneWall)
         hint_->setText(tr("Wall %1: delete it, or split it. Ctrl+click a second wall to merge.").arg(QString::fromStdString(walls[0]->id)));
     else if (opening && walls.empty())
-        hint_->setText(tr("Opening %1: delete it, or set its rectangle.").arg(QString::fromStdString(opening->id)));
+    {
+        // A hidden edge is the one the operator most likely has to set (or a tag will).
+        const QString u = openingUncertainty(*opening);
+        hint_->setText(u.isEmpty() ? tr("Opening %1: delete it, or set its rectangle.").arg(QString::fromStdString(opening->id))
+                                   : tr("Opening %1 (%2): delete it, or set its rectangle.").arg(QString::fromStdString(opening->id), u));
+    }
     else if (molding && walls.empty() && !opening)
         hint_->setText(tr("Molding %1 (%2): delete it if it is not one.")
                            .arg(QString::fromStdString(molding->id), QString::fromUtf8(structure::toString(molding->kind).data())));
     else
         hint_->setText(tr("Select a wall, an opening or a molding to correct it."));
 }
+
+QString StructureEditBox::hintText() const { return hint_->text(); }
 
 } // namespace scantag::widgets

@@ -29,6 +29,7 @@ public:
     QDoubleSpinBox* splitAt() const { return splitAt_; }
     QDoubleSpinBox* rectEdit(int i) const { return rect_[i]; } // 0 u0, 1 u1, 2 sill z0, 3 top z1
     QPushButton* applyRectButton() const { return applyRect_; }
+    QString hintText() const; // what the box says about the selection
 
 signals:
     void deleteRequested();

@@ -20,6 +20,23 @@ QString shortEpc(const std::string& epc) {
 
 } // namespace
 
+QString openingUncertainty(const structure::Opening& o) {
+    if (!o.tag.empty()) return {};
+    QStringList edges, ranges;
+    if (!o.firmLeft) edges << QObject::tr("left");
+    if (!o.firmRight) edges << QObject::tr("right");
+    if (!o.firmBottom) edges << QObject::tr("bottom");
+    if (!o.firmTop) edges << QObject::tr("top");
+    if (edges.isEmpty()) return {};
+    const QChar dash(0x2013);
+    if (!o.firmLeft || !o.firmRight)
+        ranges << QObject::tr("width %1%2%3 m").arg(metres(o.seenU1 - o.seenU0), dash, metres(o.widthM()));
+    if (!o.firmBottom || !o.firmTop)
+        ranges << QObject::tr("height %1%2%3 m").arg(metres(o.seenZ1 - o.seenZ0), dash, metres(o.heightM()));
+    const QString what = edges.size() == 1 ? QObject::tr("%1 edge hidden: %2") : QObject::tr("%1 edges hidden: %2");
+    return what.arg(edges.join(QStringLiteral(", ")), ranges.join(QStringLiteral(", ")));
+}
+
 StructureListModel::StructureListModel(StructureCollection* structure, QObject* parent)
     : QAbstractTableModel(parent), structure_(structure) {
     connect(structure, &StructureCollection::changed, this, &StructureListModel::rebuild);
@@ -62,10 +79,19 @@ void StructureListModel::rebuild() {
         for (const auto& o : s.openings) {
             QString size = tr("%1 x %2 m").arg(metres(o.widthM()), metres(o.heightM()));
             if (o.kind != structure::OpeningKind::Door) size += tr(", sill %1 m").arg(metres(o.z0));
+            const QString unsure = openingUncertainty(o);
+            if (!unsure.isEmpty()) size += QStringLiteral("; ") + unsure;
             add(StructureRowKind::Opening, o.id,
                 tr("%1 %2 on %3").arg(QString::fromStdString(o.id), QString::fromUtf8(structure::toString(o.kind).data()),
                                       QString::fromStdString(o.wall)),
                 size);
+            if (!unsure.isEmpty()) {
+                QString& tip = rows_.back().tooltip;
+                tip = tr("Something in front of the wall (a curtain, furniture) hides an edge of %1 from every scanner: its %2. "
+                         "A matching tag sets the size; so does Set rectangle.")
+                          .arg(QString::fromStdString(o.id), unsure) +
+                      (tip.isEmpty() ? QString() : QStringLiteral("\n") + tip);
+            }
         }
         for (const auto& m : s.moldings) {
             QString element = tr("%1 %2 on %3").arg(QString::fromStdString(m.id), QString::fromUtf8(structure::toString(m.kind).data()),

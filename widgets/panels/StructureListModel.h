@@ -4,6 +4,8 @@
 // and size, moldings with profile x depth, columns), then one row per tag that matched nothing (or whose element a correction
 // removed). Columns: element, size, and what the tags did to it ("width 0.842 -> 0.850 m").
 // Read only; rebuilt on every change of the collection. GUI thread only.
+#include "core/structure/StructureTypes.h"
+
 #include <QAbstractTableModel>
 #include <QPointer>
 
@@ -13,6 +15,12 @@
 namespace scantag::widgets {
 
 class StructureCollection;
+
+// What is not known about an opening's size, for the list and the edit box: its edges that stop at
+// something standing in front of the wall (a curtain, furniture) rather than at wall surface, and
+// the range the true width or height lies in (between what was seen through and the box grown
+// over the occlusion). Empty when every edge is measured, or a tag has set the size.
+QString openingUncertainty(const structure::Opening& o);
 
 enum class StructureColumn { Element = 0, Size, Tags, Count };
 enum class StructureRowKind { Floor, Ceiling, Wall, Opening, Molding, Column, UnmatchedTag };

@@ -256,10 +256,12 @@ Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
         g.z0 = underSill ? c.z0 - (o->z0 - g.z0) : c.z0;
         g.lengthM += 2 * ((c.z1 - c.z0) - (o->z1 - o->z0)) + (underSill ? 2.0 : 1.0) * ((c.u1 - c.u0) - (o->u1 - o->u0));
     }
-    o->u0 = c.u0;
-    o->u1 = c.u1;
-    o->z0 = c.z0;
-    o->z1 = c.z1;
+    o->u0 = o->seenU0 = c.u0;
+    o->u1 = o->seenU1 = c.u1;
+    o->z0 = o->seenZ0 = c.z0;
+    o->z1 = o->seenZ1 = c.z1;
+    // The operator's rectangle is a measurement: none of its edges is a bound any more.
+    o->firmLeft = o->firmRight = o->firmBottom = o->firmTop = true;
     placeOpening(*o, *w, s.floor.z);
     return {};
 }
