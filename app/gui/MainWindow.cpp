@@ -347,6 +347,9 @@ void MainWindow::openPaths(const QStringList& all) {
             for (auto& table : result->tagTables)
                 tagsPanel_->addTags(std::move(table.tags), tr("Load tags from %1").arg(QString::fromStdString(table.file.string())));
             for (auto& s : result->structures) structurePanel_->loadFromModel(s.section, s.modelFile);
+            // A model.json with a room in it was opened for that room: show its list.
+            if (!result->structures.empty())
+                if (auto* dock = findChild<QDockWidget*>(QStringLiteral("structureDock"))) dock->raise();
         });
 }
 

@@ -10,6 +10,7 @@
 #include "widgets/shell/StructureCollection.h"
 #include "widgets/shell/TagCollection.h"
 
+#include <QFrame>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
@@ -64,7 +65,17 @@ struct Detected {
 
 StructurePanel::StructurePanel(QWidget* parent)
     : QWidget(parent), structure_(new StructureCollection(this)), params_(structure::structureParameters()) {
-    auto* layout = new QVBoxLayout(this);
+    // Everything scrolls as one: in a dock shorter than the panel's minimum (the Scans dock above it
+    // takes its share), Qt would otherwise lay the rows over each other.
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* content = new QWidget(scroll);
+    scroll->setWidget(content);
+    outer->addWidget(scroll);
+    auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(6, 6, 6, 6);
 
     auto* buttons = new QHBoxLayout;
