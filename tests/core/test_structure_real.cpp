@@ -64,6 +64,35 @@ TEST(StructureReal, PclRoomScansGiveTheSameFourWalledRoomFromBothStations) {
     for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(sides[0][k], sides[1][k], 0.15) << "side " << k;
 }
 
+// Each wall sits on the surface most returns near it lie on, not on something in front of it:
+// room_scan1's end wall once came out 12 cm in front of its face, on a bulkhead-like band under
+// the ceiling that the top view saw first.
+TEST(StructureReal, EveryWallLiesOnTheDensestSurfaceNearIt) {
+    for (const char* file : {"clouds/pcl-room-scans/room_scan1.pcd", "clouds/pcl-room-scans/room_scan2.pcd"}) {
+        auto read = io::readScanFile(sharedData(file));
+        ASSERT_TRUE(read.ok()) << read.error().describe();
+        auto r = detectStructure(read->scans, StructureParams{}, {});
+        ASSERT_TRUE(r.ok()) << file << ": " << r.error().describe();
+        for (const Wall& w : r->walls) {
+            const Eigen::Vector2d e = (w.end - w.start).normalized();
+            const double len = (w.end - w.start).norm();
+            constexpr double kSlab = 0.015, kBehind = 0.2, kFront = 0.06;
+            std::vector<int> slabs(std::size_t((kBehind + kFront) / kSlab) + 1, 0);
+            for (const Scan& sc : read->scans)
+                for (std::size_t i = 0; i < sc.cloud.size(); ++i) {
+                    const Eigen::Vector3d q = sc.worldFromScan * sc.cloud.pointD(i);
+                    const double u = e.dot(q.head<2>() - w.start), d = w.plane.head<2>().dot(q.head<2>()) + w.plane.w();
+                    if (u < 0.15 || u > len - 0.15 || d < -kBehind || d >= kFront) continue;
+                    if (r->floor.heightAbove(q) < 0.05 || r->ceiling.heightAbove(q) > -0.05) continue;
+                    ++slabs[std::size_t((d + kBehind) / kSlab)];
+                }
+            const auto best = std::size_t(std::max_element(slabs.begin(), slabs.end()) - slabs.begin());
+            const double centre = (double(best) + 0.5) * kSlab - kBehind;
+            EXPECT_LT(std::abs(centre), 0.02) << file << " " << w.id << ": most returns lie " << centre * 100 << " cm from its plane";
+        }
+    }
+}
+
 TEST(StructureReal, APartialScanIsAClearErrorNotAWedgeShapedRoom) {
     auto r = detectFile("e57/pye57/pumpAVisualReferenceImage.e57");
     ASSERT_FALSE(r.ok());
