@@ -119,17 +119,16 @@ std::vector<std::vector<PlanePoint>> planePoints(std::span<const Scan> scans, co
     for (std::size_t w = 0; w < frames.size(); ++w)
         for (const Opening& o : out.openings)
             if (o.wall == frames[w].wall->id) zones[w].push_back({o.u0 - reach, o.u1 + reach, o.z0 - reach, o.z1 + reach});
-    return gatherWallReturns<PlanePoint>(scans, frames, out, -tol, tol, p.threads, ctx, [&](std::size_t w, const WallReturn& r) -> std::optional<PlanePoint> {
+    return gatherWallReturns<PlanePoint>(scans, frames, out, -tol, tol, p.threads, ctx, [&](std::size_t w, const WallReturn& r, std::vector<PlanePoint>& kept) {
         // Grazing returns are smeared along the wall by their range noise, and the wall just past
         // a strip's far edge lies in the strip's shadow for them, so nothing offsets the smear:
         // they would move every edge outward by millimetres.
         const Wall& wall = *frames[w].wall;
-        if (std::abs(wall.plane.x() * r.ray.x() + wall.plane.y() * r.ray.y()) < kMinIncidenceCos * r.ray.norm()) return std::nullopt;
+        if (std::abs(wall.plane.x() * r.ray.x() + wall.plane.y() * r.ray.y()) < kMinIncidenceCos * r.ray.norm()) return;
         bool keep = r.v < reach || r.below < reach || (r.index & 15) == 0;
         for (std::size_t z = 0; z < zones[w].size() && !keep; ++z)
             keep = r.u > zones[w][z].u0 && r.u < zones[w][z].u1 && r.v > zones[w][z].v0 && r.v < zones[w][z].v1;
-        if (!keep || r.v > height) return std::nullopt;
-        return PlanePoint{float(r.u), float(r.v), float(r.below), float(r.o)};
+        if (keep && r.v <= height) kept.push_back({float(r.u), float(r.v), float(r.below), float(r.o)});
     });
 }
 

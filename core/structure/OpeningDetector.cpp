@@ -210,8 +210,7 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
     for (std::size_t i = 0; i < out.openings.size(); ++i) {
         Opening& o = out.openings[i];
         o.id = "O" + std::to_string(i + 1);
-        for (const Wall& w : out.walls)
-            if (w.id == o.wall) placeOpening(o, w, out.floor.z);
+        placeOpening(o, out);
     }
     return {};
 }

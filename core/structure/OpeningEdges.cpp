@@ -31,10 +31,11 @@ constexpr double kPeakOverBackground = 4; // the wall side's 'behind the face' l
 enum class Side { Left, Right, Bottom, Top };
 
 // Where on the edge's normal s (positive into the opening, 0 at the current edge) the reveal
-// lies, or NaN. pts: s of the reveal-band returns with s in [-2 search, search].
-double revealOffset(std::vector<float>& pts, double searchM) {
+// lies, or NaN. pts: s of the reveal-band returns with s in [-reach, search]; the wall side
+// beyond -search, where there is any, gives the level a reveal must stand above.
+double revealOffset(const std::vector<float>& pts, double searchM, double reachM) {
     if (pts.size() < kMinRevealPoints) return std::nan("");
-    const double lo = -2 * searchM;
+    const double lo = -reachM;
     const int bins = int(std::ceil((searchM - lo) / kBinM));
     std::vector<int> h(std::size_t(bins), 0);
     for (float s : pts) {
@@ -73,24 +74,46 @@ double revealOffset(std::vector<float>& pts, double searchM) {
 Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx) {
     if (out.openings.empty()) return {};
     const std::vector<WallFrame> frames = wallFrames(out);
-    // Each firm edge's search strip: within `search` of the label image's edge across it, in the
-    // opening's middle along it (its corners are where two reveals and their shadows meet).
-    struct Strip { std::size_t opening; Side side; double search, a0, a1; };
+    // Each firm edge's search strip: across it, from `reach` onto the wall to `search` into the
+    // opening; along it, the opening's middle (its corners are where two reveals and their
+    // shadows meet). The label image's edge is within a cell and a half of the true one. A strip
+    // reaches no further into its opening than a quarter of it, so an edge cannot find the
+    // opposite reveal, and no further onto the wall than half way to the next opening beyond
+    // it, so it cannot find that opening's reveal (a pier between a door and a window).
+    struct Strip { std::size_t opening; Side side; double search, reach, a0, a1; };
     std::vector<std::vector<Strip>> strips(frames.size());
     for (std::size_t w = 0; w < frames.size(); ++w) {
         const Wall& wall = *frames[w].wall;
-        const double search = std::max(0.03, 1.5 * wall.labels.cellM);
+        const double cellSearch = std::max(0.03, 1.5 * wall.labels.cellM);
         for (std::size_t i = 0; i < out.openings.size(); ++i) {
             const Opening& o = out.openings[i];
             if (o.wall != wall.id) continue;
+            // The gap from edge `side` of o to the nearest opening beyond it on this wall.
+            auto gap = [&](Side side) {
+                double g = 1e9;
+                for (const Opening& n : out.openings) {
+                    if (&n == &o || n.wall != o.wall) continue;
+                    const bool vertical = side == Side::Left || side == Side::Right;
+                    const bool overlaps = vertical ? n.z0 < o.z1 && n.z1 > o.z0 : n.u0 < o.u1 && n.u1 > o.u0;
+                    if (!overlaps) continue;
+                    const double d = side == Side::Left ? o.u0 - n.u1 : side == Side::Right ? n.u0 - o.u1
+                                   : side == Side::Bottom ? o.z0 - n.z1 : n.z0 - o.z1;
+                    if (d > -1e-9) g = std::min(g, std::max(0.0, d));
+                }
+                return g;
+            };
             const double mu = std::min(0.1, 0.2 * o.widthM()), mz = std::min(0.1, 0.2 * o.heightM());
-            if (o.firmLeft) strips[w].push_back({i, Side::Left, search, o.z0 + mz, o.z1 - mz});
-            if (o.firmRight) strips[w].push_back({i, Side::Right, search, o.z0 + mz, o.z1 - mz});
-            if (o.firmBottom && o.kind != OpeningKind::Door) strips[w].push_back({i, Side::Bottom, search, o.u0 + mu, o.u1 - mu});
-            if (o.firmTop) strips[w].push_back({i, Side::Top, search, o.u0 + mu, o.u1 - mu});
+            const double su = std::min(cellSearch, 0.25 * o.widthM()), sz = std::min(cellSearch, 0.25 * o.heightM());
+            auto add = [&](Side side, double search, double a0, double a1) {
+                strips[w].push_back({i, side, search, std::min(2 * search, 0.5 * gap(side)), a0, a1});
+            };
+            if (o.firmLeft) add(Side::Left, su, o.z0 + mz, o.z1 - mz);
+            if (o.firmRight) add(Side::Right, su, o.z0 + mz, o.z1 - mz);
+            if (o.firmBottom && o.kind != OpeningKind::Door) add(Side::Bottom, sz, o.u0 + mu, o.u1 - mu);
+            if (o.firmTop) add(Side::Top, sz, o.u0 + mu, o.u1 - mu);
         }
     }
-    // s across the strip (into the opening) and whether the return is along it.
+    // Where a return lies across the strip, if it is in the strip's middle along the edge.
     auto across = [&](const Strip& st, double u, double v, float& s) {
         const Opening& o = out.openings[st.opening];
         const bool vertical = st.side == Side::Left || st.side == Side::Right;
@@ -98,17 +121,16 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
         if (along < st.a0 || along > st.a1) return false;
         const double x = st.side == Side::Left ? u - o.u0 : st.side == Side::Right ? o.u1 - u
                        : st.side == Side::Bottom ? v - o.z0 : o.z1 - v;
-        if (x < -2 * st.search || x > st.search) return false;
+        if (x < -st.reach || x > st.search) return false;
         s = float(x);
         return true;
     };
     struct Hit { std::uint32_t strip; float s; };
     const auto hits = gatherWallReturns<Hit>(scans, frames, out, -kRevealFarM, -kRevealNearM, p.threads, ctx,
-                                             [&](std::size_t w, const WallReturn& r) -> std::optional<Hit> {
+                                             [&](std::size_t w, const WallReturn& r, std::vector<Hit>& kept) {
                                                  float s = 0;
                                                  for (std::size_t k = 0; k < strips[w].size(); ++k)
-                                                     if (across(strips[w][k], r.u, r.v, s)) return Hit{std::uint32_t(k), s};
-                                                 return std::nullopt;
+                                                     if (across(strips[w][k], r.u, r.v, s)) kept.push_back({std::uint32_t(k), s});
                                              });
     if (ctx.cancelled()) return makeError(ErrorCode::Cancelled, "structure: opening edges cancelled");
     for (std::size_t w = 0; w < frames.size(); ++w) {
@@ -116,7 +138,7 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
         for (const Hit& h : hits[w]) byStrip[h.strip].push_back(h.s);
         for (std::size_t k = 0; k < strips[w].size(); ++k) {
             const Strip& st = strips[w][k];
-            const double s = revealOffset(byStrip[k], st.search);
+            const double s = revealOffset(byStrip[k], st.search, st.reach);
             if (std::isnan(s)) continue;
             // At a firm edge the wall is seen up to the edge, so the seen extent is the edge.
             Opening& o = out.openings[st.opening];
@@ -128,9 +150,7 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
             }
         }
     }
-    for (Opening& o : out.openings)
-        for (const WallFrame& f : frames)
-            if (f.wall->id == o.wall) placeOpening(o, *f.wall, out.floor.z);
+    for (Opening& o : out.openings) placeOpening(o, out);
     return {};
 }
 

@@ -22,6 +22,11 @@ void placeOpening(Opening& o, const Wall& w, double floorZ) {
     o.centre = Eigen::Vector3d(p.x(), p.y(), floorZ + 0.5 * (o.z0 + o.z1));
 }
 
+void placeOpening(Opening& o, const StructureResult& r) {
+    for (const Wall& w : r.walls)
+        if (w.id == o.wall) placeOpening(o, w, r.floor.z);
+}
+
 std::string_view toString(MoldingKind k) {
     switch (k) {
     case MoldingKind::Skirting: return "skirting";

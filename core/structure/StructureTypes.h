@@ -147,4 +147,7 @@ struct StructureResult {
     StageTimes times;
 };
 
+// placeOpening on the result's wall of that id and its floor (nothing if the wall is not there).
+void placeOpening(Opening& o, const StructureResult& r);
+
 } // namespace scantag::structure

@@ -199,8 +199,7 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
             else { const double m = 0.5 * (o.z0 + o.z1); o.z0 = m - 0.5 * h; o.z1 = m + 0.5 * h; }
         }
         o.tag = t.epc;
-        for (const Wall& w : out.walls)
-            if (w.id == o.wall) placeOpening(o, w, out.floor.z);
+        placeOpening(o, out);
         out.tags.push_back(r);
         openingTagDone[pr.tag] = true;
     }

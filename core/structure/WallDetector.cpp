@@ -82,7 +82,9 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         pts.push_back(xy);
         sd.push_back(d);
     }
-    if (pts.size() < 20) return false;
+    // Enough points of its own near the line, as before the deep search: a side whose gap a
+    // partial scan bridged must still read as unsupported, whatever lies behind it.
+    if (std::count_if(sd.begin(), sd.end(), [&](double d) { return std::abs(d) <= p.wallAssignM; }) < 20) return false;
     const double bin = 0.005, lo = -std::max(p.wallAssignM, kDeepBehindM);
     const int nb = int(std::ceil((p.wallAssignM - lo) / bin)) + 1, nearFrom = int((-p.wallAssignM - lo) / bin);
     std::vector<int> hist(std::size_t(nb), 0);
@@ -93,7 +95,7 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         int& best = i >= nearFrom ? nearCount : deepCount;
         if (s > best) { best = s; (i >= nearFrom ? nearBin : deepBin) = i; }
     }
-    const int bestBin = deepCount > kDeepModeRatio * nearCount ? deepBin : nearBin;
+    const int bestBin = deepCount >= 20 && deepCount > kDeepModeRatio * nearCount ? deepBin : nearBin;
     line.c -= (bestBin + 0.5) * bin + lo;
     for (double band : {2.0 * p.wallFitM, p.wallFitM, p.wallFitM}) {
         Eigen::Vector2d sum = Eigen::Vector2d::Zero();

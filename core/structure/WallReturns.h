@@ -1,15 +1,14 @@
 #pragma once
 // Internal: one pass over the scans' full-resolution returns near the walls, for the stages that
 // measure edges a 2 cm voxel would blur (opening edges, moldings). Each scan's points are taken to
-// the world by its pose and tested against every wall on two threads; the caller decides what to
-// keep of each return, and gets it per wall, in scan and point order.
+// the world by its pose and tested against every wall on `threads` threads; the caller decides
+// what to keep of each return, and gets it per wall, in scan and point order.
 #include "core/structure/Parallel.h"
 #include "core/structure/StructureTypes.h"
 #include "core/tasks/TaskContext.h"
 
 #include <atomic>
 #include <cmath>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -39,12 +38,14 @@ struct WallReturn {
     Eigen::Vector3d ray;
 };
 
-// make(w, r) -> std::optional<T> for every return between floor and ceiling, along wall w and
-// with oMin <= o <= oMax. Empty lists if cancelled (the caller checks ctx).
-template <typename T, typename Make>
+// visit(w, r, kept) for every return between floor and ceiling, along wall w and with
+// oMin <= o <= oMax; visit appends to kept (a std::vector<T>) what it keeps of r, any number of
+// entries. visit runs on several threads at once, each with its own `kept`: it may only read
+// shared state. Empty lists if cancelled (the caller checks ctx).
+template <typename T, typename Visit>
 std::vector<std::vector<T>> gatherWallReturns(std::span<const Scan> scans, const std::vector<WallFrame>& frames,
                                               const StructureResult& out, double oMin, double oMax, int threads,
-                                              const TaskContext& ctx, Make&& make) {
+                                              const TaskContext& ctx, Visit&& visit) {
     const int nt = std::max(1, threads);
     std::vector<std::vector<T>> per(frames.size());
     for (const Scan& scan : scans) {
@@ -66,7 +67,7 @@ std::vector<std::vector<T>> gatherWallReturns(std::span<const Scan> scans, const
                     if (o < oMin || o > oMax) continue;
                     const double u = frames[w].e.dot(q.head<2>() - frames[w].a);
                     if (u < 0 || u > frames[w].len) continue;
-                    if (std::optional<T> kept = make(w, WallReturn{u, v, below, o, i, q - eye})) mine[k][w].push_back(*kept);
+                    visit(w, WallReturn{u, v, below, o, i, q - eye}, mine[k][w]);
                 }
             }
         });

@@ -92,6 +92,7 @@ TEST_P(StructureOnRoom, FirmOpeningEdgesLieWithinMillimetresOfTheTruth) {
         }
     }
     // Most reveals face some scanner; the rest keep the label image's estimate.
+    ASSERT_GT(edges, 0);
     EXPECT_GE(onReveal, edges * 3 / 4) << onReveal << " of " << edges << " firm edges within 4 mm";
 }
 

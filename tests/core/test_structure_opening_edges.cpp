@@ -93,7 +93,7 @@ TEST(OpeningEdges, EdgesWithASeenRevealMoveOntoIt) {
     EXPECT_NEAR(o.centre.z(), 0.5 * (o.z0 + o.z1), 1e-9);
 }
 
-TEST(OpeningEdges, SoftEdgesAndDoorBottomsAreLeftAlone) {
+TEST(OpeningEdges, SoftEdgesAreLeftAlone) {
     RevealWall w;
     w.face();
     w.leftReveal();
@@ -130,6 +130,28 @@ TEST(OpeningEdges, AClosedLeafBehindTheRevealBandDoesNotMoveTheEdge) {
         for (double z = kZ0; z < kZ1; z += 0.005) w.add(u, -0.054, z);
     const Opening& o = w.refine();
     EXPECT_NEAR(o.u0, kU0, 0.002);
+    // The edges without a seen reveal stay where the label image put them.
+    EXPECT_DOUBLE_EQ(o.u1, kU1 - kIn);
+    EXPECT_DOUBLE_EQ(o.z0, kZ0 + kIn);
+    EXPECT_DOUBLE_EQ(o.z1, kZ1 - kIn);
+}
+
+TEST(OpeningEdges, AnEdgeDoesNotTakeTheRevealOfAnOpeningBesideIt) {
+    // A second hole starts 1.5 cm right of the first (a thin mullion); the scanner sees its left
+    // reveal, 1.5 cm from the first hole's right edge, whose own reveal it does not see.
+    RevealWall w;
+    w.face();
+    w.leftReveal();
+    Opening o2 = w.result.openings[0];
+    o2.id = "O2";
+    o2.u0 = o2.seenU0 = kU1 + 0.015 + kIn;
+    o2.u1 = o2.seenU1 = kU1 + 0.5;
+    w.result.openings.push_back(o2);
+    for (double y = 0; y > -kThick; y -= 0.004)
+        for (double z = kZ0; z < kZ1; z += 0.005) w.add(kU1 + 0.015, y, z);
+    const Opening& o = w.refine();
+    EXPECT_DOUBLE_EQ(o.u1, kU1 - kIn);
+    EXPECT_NEAR(w.result.openings[1].u0, kU1 + 0.015, 0.002);
 }
 
 TEST(OpeningEdges, CancelledIsReportedAndChangesNothing) {
