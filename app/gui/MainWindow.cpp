@@ -349,7 +349,10 @@ void MainWindow::openPaths(const QStringList& all) {
             for (auto& s : result->structures) structurePanel_->loadFromModel(s.section, s.modelFile);
             // A model.json with a room in it was opened for that room: show its list.
             if (!result->structures.empty())
-                if (auto* dock = findChild<QDockWidget*>(QStringLiteral("structureDock"))) dock->raise();
+                if (auto* dock = findChild<QDockWidget*>(QStringLiteral("structureDock"))) {
+                    dock->show(); // the operator may have closed it
+                    dock->raise();
+                }
         });
 }
 

@@ -134,6 +134,10 @@ TEST_F(GuiStructure, ModelJsonOpensShowingItsStructure) {
     // The overlays reached the view: floor, ceiling, one patch per wall, one frame per opening.
     const auto scene = w::StructureViewLink::sceneFor(structure()->current());
     EXPECT_GE(scene.shapes.size(), 2 + structure()->current().walls.size() + structure()->current().openings.size());
+    // Opened for its room: the Structure panel is the one in front.
+    auto* dock = win_->findChild<QDockWidget*>(QStringLiteral("structureDock"));
+    ASSERT_NE(dock, nullptr);
+    EXPECT_FALSE(dock->visibleRegion().isEmpty());
     showStructureDock();
     saveScreenshot(*win_, "model-opened.png");
 }

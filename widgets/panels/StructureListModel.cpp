@@ -25,13 +25,15 @@ QString openingUncertainty(const structure::Opening& o) {
     QStringList edges, ranges;
     if (!o.firmLeft) edges << QObject::tr("left");
     if (!o.firmRight) edges << QObject::tr("right");
-    if (!o.firmBottom) edges << QObject::tr("bottom");
+    // A door's bottom is the floor, whatever stood in front of it.
+    const bool bottomHidden = !o.firmBottom && o.kind != structure::OpeningKind::Door;
+    if (bottomHidden) edges << QObject::tr("bottom");
     if (!o.firmTop) edges << QObject::tr("top");
     if (edges.isEmpty()) return {};
     const QChar dash(0x2013);
     if (!o.firmLeft || !o.firmRight)
         ranges << QObject::tr("width %1%2%3 m").arg(metres(o.seenU1 - o.seenU0), dash, metres(o.widthM()));
-    if (!o.firmBottom || !o.firmTop)
+    if (bottomHidden || !o.firmTop)
         ranges << QObject::tr("height %1%2%3 m").arg(metres(o.seenZ1 - o.seenZ0), dash, metres(o.heightM()));
     const QString what = edges.size() == 1 ? QObject::tr("%1 edge hidden: %2") : QObject::tr("%1 edges hidden: %2");
     return what.arg(edges.join(QStringLiteral(", ")), ranges.join(QStringLiteral(", ")));
