@@ -22,6 +22,24 @@ struct Room {
     std::vector<rfid::TagRecord> tags; // the room's tags.csv, through the canonical reader
 };
 
+// The scene's scans (3 mm range noise), each placed at its true pose.
+inline std::vector<Scan> scansAtTruePoses(const sim::SceneSpec& scene, double stepDeg = 0.2) {
+    sim::ScanOptions so;
+    so.stepDeg = stepDeg;
+    so.rangeNoiseM = 0.003;
+    auto scans = sim::simulateScans(scene, so);
+    if (!scans) throw std::runtime_error(scans.error().describe());
+    for (std::size_t k = 0; k < scans->size(); ++k) (*scans)[k].worldFromScan = scene.scanners[k].worldFromScan;
+    return std::move(scans).value();
+}
+
+// detectStructure with default parameters and no tags; throws on failure.
+inline StructureResult detectedWithDefaults(std::span<const Scan> scans) {
+    auto res = detectStructure(scans, StructureParams{}, {});
+    if (!res) throw std::runtime_error(res.error().describe());
+    return std::move(res).value();
+}
+
 inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepDeg = 0.2, bool moldings = false) {
     static std::map<std::tuple<int, std::uint64_t, double, bool>, Room> cache;
     const auto key = std::make_tuple(int(layout), seed, stepDeg, moldings);
@@ -34,13 +52,7 @@ inline const Room& room(sim::RoomLayout layout, std::uint64_t seed, double stepD
     auto scene = sim::makeScene(o);
     if (!scene) throw std::runtime_error(scene.error().describe());
     r.scene = std::move(scene).value();
-    sim::ScanOptions so;
-    so.stepDeg = stepDeg;
-    so.rangeNoiseM = 0.003;
-    auto scans = sim::simulateScans(r.scene, so);
-    if (!scans) throw std::runtime_error(scans.error().describe());
-    r.scans = std::move(scans).value();
-    for (std::size_t k = 0; k < r.scans.size(); ++k) r.scans[k].worldFromScan = r.scene.scanners[k].worldFromScan;
+    r.scans = scansAtTruePoses(r.scene, stepDeg);
     auto tags = rfid::parseTagTable(sim::tagsCsv(r.scene), "tags.csv");
     if (!tags) throw std::runtime_error(tags.error().describe());
     r.tags = std::move(tags).value();

@@ -40,15 +40,7 @@ const BulkheadRoom& bulkheadRoom() {
                                                   {(w->end - w->start).norm(), kBulkheadDepthM, kBulkheadHeightM},
                                                   std::atan2(e.y(), e.x()), sim::Material{0.7, {230, 230, 225}, false},
                                                   sim::SurfaceRole::WallOther, "B1"));
-        sim::ScanOptions so;
-        so.stepDeg = 0.2;
-        so.rangeNoiseM = 0.003;
-        auto scans = sim::simulateScans(r.scene, so);
-        if (!scans) throw std::runtime_error(scans.error().describe());
-        for (std::size_t k = 0; k < scans->size(); ++k) (*scans)[k].worldFromScan = r.scene.scanners[k].worldFromScan;
-        auto res = detectStructure(*scans, StructureParams{}, {});
-        if (!res) throw std::runtime_error(res.error().describe());
-        r.result = std::move(*res);
+        r.result = testing::detectedWithDefaults(testing::scansAtTruePoses(r.scene));
         return r;
     }();
     return room;
