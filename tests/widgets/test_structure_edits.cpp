@@ -201,6 +201,64 @@ TEST(StructureEdits, AnEditedOpeningTakesItsArchitraveAndDeletionsTakeTheirMoldi
     EXPECT_EQ(describe(make(StructureCorrection::Kind::DeleteMolding, "M5")), "Delete molding M5");
 }
 
+// A skirting stops at a door's frame. The door moved 1 m along W1 and its frame now covers
+// 1.92..2.98 m, where skirting M3 began at 1.98 m; a skirting once ran on into the frame.
+TEST(StructureEdits, AnEditedDoorClearsTheSkirtingFromItsNewFrame) {
+    auto s = scantag::testing::handMadeRoomWithMoldings();
+    const std::string m3Tag = findMolding(s, "M3")->tag;
+    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
+    edit.u0 = 2.0, edit.u1 = 2.9, edit.z0 = 0, edit.z1 = 2.1;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    const auto* m3 = findMolding(s, "M3");
+    ASSERT_NE(m3, nullptr);
+    EXPECT_NEAR(m3->u0, 2.98, 1e-12);
+    EXPECT_NEAR(m3->u1, 4.0, 1e-12);
+    EXPECT_NEAR(m3->lengthM, 1.02, 1e-12);
+    EXPECT_EQ(m3->tag, m3Tag); // the same run, shorter
+    EXPECT_NEAR(findMolding(s, "M2")->u1, 0.92, 1e-12); // nothing says a skirting runs where the door was
+    EXPECT_NEAR(findMolding(s, "M4")->u1, 4.0, 1e-12);  // a crown is no skirting
+    EXPECT_NEAR(findMolding(s, "M5")->u1, 4.0, 1e-12);  // another wall
+
+    // Wider: the frame reaches 3.88 m, then past the wall's end, and M3 is gone.
+    edit.u0 = 2.5, edit.u1 = 3.8;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    ASSERT_NE(findMolding(s, "M3"), nullptr);
+    EXPECT_NEAR(findMolding(s, "M3")->u0, 3.88, 1e-12);
+    edit.u1 = 3.95;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    EXPECT_EQ(findMolding(s, "M3"), nullptr);
+    EXPECT_NE(findMolding(s, "M2"), nullptr);
+}
+
+// A window edited down to the floor keeps the skirting under it; a door placed across the middle of
+// a run cuts it in two untagged pieces, as a split does.
+TEST(StructureEdits, ADoorAcrossARunCutsItInTwo) {
+    auto s = scantag::testing::handMadeRoomWithMoldings();
+    std::erase_if(s.moldings, [](const structure::Molding& m) { return m.kind == structure::MoldingKind::Architrave; });
+    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
+    edit.u0 = 2.5, edit.u1 = 3.2, edit.z0 = 0, edit.z1 = 2.0;
+    ASSERT_TRUE(applyCorrection(s, edit));
+    EXPECT_EQ(findMolding(s, "M3"), nullptr);
+    const auto* a = findMolding(s, "M3.1");
+    const auto* b = findMolding(s, "M3.2");
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(a->u0, 1.98, 1e-12);
+    EXPECT_NEAR(a->u1, 2.5, 1e-12);
+    EXPECT_NEAR(b->u0, 3.2, 1e-12);
+    EXPECT_NEAR(b->u1, 4.0, 1e-12);
+    EXPECT_NEAR(a->lengthM + b->lengthM, 4.0 - 1.98 - 0.7, 1e-12);
+    EXPECT_TRUE(a->tag.empty() && b->tag.empty());
+
+    auto w = scantag::testing::handMadeRoomWithMoldings();
+    w.openings[0].kind = structure::OpeningKind::Window;
+    w.openings[0].z0 = 0.9;
+    std::erase_if(w.moldings, [](const structure::Molding& m) { return m.kind == structure::MoldingKind::Architrave; });
+    auto toFloor = make(StructureCorrection::Kind::EditOpening, "O1");
+    toFloor.u0 = 2.5, toFloor.u1 = 3.2, toFloor.z0 = 0.0, toFloor.z1 = 2.0;
+    ASSERT_TRUE(applyCorrection(w, toFloor));
+    EXPECT_NE(findMolding(w, "M3"), nullptr); // a window is not walked through
+}
+
 TEST(StructureEdits, MoldingRecordsAndTheirDeletionRoundTrip) {
     StructureCollection a;
     StructureState st;

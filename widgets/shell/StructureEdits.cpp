@@ -232,6 +232,37 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
     return {};
 }
 
+// A skirting cannot run through a door or its frame: the parts of the wall's skirting runs inside
+// [lo, hi] go. A run across the whole span becomes two, untagged, as a split does (the tag
+// described the whole run); a trimmed run keeps its tag, being the same run, only shorter.
+void clearSkirtingFrom(model::StructureSection& s, const std::string& wall, double lo, double hi) {
+    std::vector<Molding> pieces;
+    std::erase_if(s.moldings, [&](Molding& g) {
+        if (g.wall != wall || g.kind != MoldingKind::Skirting || g.u1 <= lo || g.u0 >= hi) return false;
+        if (g.u0 >= lo && g.u1 <= hi) return true;
+        if (g.u0 < lo && g.u1 > hi) {
+            Molding rest = g;
+            rest.id = g.id + ".2";
+            rest.u0 = hi;
+            rest.tag.clear();
+            rest.lengthM = rest.u1 - rest.u0;
+            rest.hiddenM = std::min(g.hiddenM, rest.lengthM);
+            pieces.push_back(rest);
+            g.id += ".1";
+            g.tag.clear();
+            g.u1 = lo;
+        } else if (g.u0 < lo) {
+            g.u1 = lo;
+        } else {
+            g.u0 = hi;
+        }
+        g.lengthM = g.u1 - g.u0;
+        g.hiddenM = std::min(g.hiddenM, g.lengthM);
+        return false;
+    });
+    s.moldings.insert(s.moldings.end(), pieces.begin(), pieces.end());
+}
+
 Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
     Opening* o = nullptr;
     for (auto& x : s.openings)
@@ -255,6 +286,12 @@ Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
         const bool underSill = g.z0 < o->z0; // a window's frame has four sides, a door's three
         g.z0 = underSill ? c.z0 - (o->z0 - g.z0) : c.z0;
         g.lengthM += 2 * ((c.z1 - c.z0) - (o->z1 - o->z0)) + (underSill ? 2.0 : 1.0) * ((c.u1 - c.u0) - (o->u1 - o->u0));
+    }
+    if (o->kind == structure::OpeningKind::Door) {
+        double lo = c.u0, hi = c.u1;
+        for (const Molding& g : s.moldings)
+            if (g.opening == o->id) lo = std::min(lo, g.u0), hi = std::max(hi, g.u1);
+        clearSkirtingFrom(s, w->id, lo, hi);
     }
     o->u0 = o->seenU0 = c.u0;
     o->u1 = o->seenU1 = c.u1;

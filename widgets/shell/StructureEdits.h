@@ -33,10 +33,11 @@ std::string_view toString(StructureCorrection::Kind k);
 std::string describe(const StructureCorrection& c);
 
 // Applies one correction. Moldings follow their wall and opening: deleting either deletes them,
-// a merge carries them over, a split cuts a run in two, and an edited opening takes its
-// architrave along at the same profile. Errors (InvalidArgument, naming the element): an unknown id, a split
-// point outside the wall or inside one of its openings, a rectangle outside its wall, merging a
-// wall with itself. On error `s` is unchanged.
+// a merge carries them over, a split cuts a run in two, an edited opening takes its architrave
+// along at the same profile, and an edited door clears the skirting from its new frame. Errors
+// (InvalidArgument, naming the element): an unknown id, a split point outside the wall or inside
+// one of its openings, a rectangle outside its wall, merging a wall with itself. On error `s` is
+// unchanged.
 Status applyCorrection(model::StructureSection& s, const StructureCorrection& c);
 // `detected` with every correction applied in order; stops at the first that fails.
 Result<model::StructureSection> applyCorrections(model::StructureSection detected, std::span<const StructureCorrection> list);
