@@ -188,9 +188,7 @@ StructureSection structureFromJson(const json& j, const std::string& who, std::v
         Molding m;
         m.id = str(e, "id");
         const std::string kind = str(e, "kind");
-        if (kind == "skirting") m.kind = MoldingKind::Skirting;
-        else if (kind == "crown") m.kind = MoldingKind::Crown;
-        else if (kind == "architrave") m.kind = MoldingKind::Architrave;
+        if (auto k = structure::parseMoldingKind(kind)) m.kind = *k;
         else throw Bad{"\"kind\" is \"" + kind + "\", expected skirting, crown or architrave"};
         m.wall = str(e, "wall");
         m.opening = str(e, "opening", false);

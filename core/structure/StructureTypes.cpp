@@ -36,6 +36,12 @@ std::string_view toString(MoldingKind k) {
     return "?";
 }
 
+std::optional<MoldingKind> parseMoldingKind(std::string_view name) {
+    for (MoldingKind k : {MoldingKind::Skirting, MoldingKind::Crown, MoldingKind::Architrave})
+        if (toString(k) == name) return k;
+    return std::nullopt;
+}
+
 std::string_view toString(ColumnKind k) { return k == ColumnKind::Cylinder ? "cylinder" : "square"; }
 
 } // namespace scantag::structure

@@ -83,6 +83,7 @@ void placeOpening(Opening& o, const Wall& w, double floorZ);
 // along the ceiling, or an architrave framing an opening (Valero et al. 2011, ref. [29] of 000).
 enum class MoldingKind { Skirting, Crown, Architrave };
 std::string_view toString(MoldingKind k); // "skirting", "crown", "architrave"
+std::optional<MoldingKind> parseMoldingKind(std::string_view name); // the inverse; nullopt for any other name
 
 struct Molding {
     std::string id;                   // M1..

@@ -23,9 +23,7 @@ protected:
     const StructureResult& found(bool withTags) const { return detected(GetParam().layout, GetParam().seed, true, withTags); }
 };
 
-MoldingKind kindOf(const std::string& k) {
-    return k == "skirting" ? MoldingKind::Skirting : k == "crown" ? MoldingKind::Crown : MoldingKind::Architrave;
-}
+MoldingKind kindOf(const std::string& k) { return parseMoldingKind(k).value(); }
 
 // The detected molding of the same kind on the wall matched to the true one: for an architrave
 // the one framing the opening matched to the true opening, for a run the one overlapping it most.

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,13 +36,18 @@ struct Accuracy {
     double openingSizeM = 0, openingCentreM = 0, taggedSizeM = 0, taggedCentreM = 0, firmSizeM = 0, firmCentreM = 0;
     int taggedWallsWithEpc = 0;
     int wallsTruth = 0, wallsFound = 0, openingsTruth = 0, openingsMatched = 0, kindsRight = 0, openingsFound = 0;
+    // Moldings: profile and depth errors; a run's length error beyond [length - hidden, length].
+    int moldingsTruth = 0, moldingsMatched = 0, moldingsFound = 0;
+    double moldingProfileM = 0, moldingDepthM = 0, moldingLengthM = 0;
 };
+
 
 void accuracy(const sim::SceneSpec& truth, const structure::StructureResult& r, const structure::StructureResult& tagged, Accuracy& a) {
     a.floorM = std::abs(r.floor.z - truth.floorZ);
     a.ceilingM = std::abs(r.ceiling.z - truth.ceilingZ);
     a.wallsTruth = int(truth.walls.size());
     a.wallsFound = int(r.walls.size());
+    std::map<std::string, std::string> wallOf, openingOf; // truth id -> detected id
     for (const auto& tw : truth.walls) {
         const Eigen::Vector2d mid = 0.5 * (tw.start + tw.end);
         const structure::Wall* best = nullptr;
@@ -52,6 +58,7 @@ void accuracy(const sim::SceneSpec& truth, const structure::StructureResult& r, 
             if (d < bestD) { bestD = d; best = &w; }
         }
         if (!best) continue;
+        wallOf[tw.id] = best->id;
         const double ang = std::acos(std::min(1.0, best->plane.head<2>().dot(tw.plane.head<2>()))) * 180 / M_PI;
         a.wallAngleDeg = std::max(a.wallAngleDeg, ang);
         for (const auto& e : {tw.start, tw.end}) a.wallOffsetM = std::max(a.wallOffsetM, std::abs(best->plane.head<2>().dot(e) + best->plane.w()));
@@ -72,6 +79,7 @@ void accuracy(const sim::SceneSpec& truth, const structure::StructureResult& r, 
         const auto* o = nearest(r);
         const auto* t = nearest(tagged);
         if (!o) continue;
+        openingOf[to.id] = o->id;
         ++a.openingsMatched;
         const bool kindRight = (to.type == sim::OpeningType::Door && o->kind == structure::OpeningKind::Door) ||
                                (to.type == sim::OpeningType::Window && o->kind == structure::OpeningKind::Window) ||
@@ -87,6 +95,29 @@ void accuracy(const sim::SceneSpec& truth, const structure::StructureResult& r, 
             a.taggedSizeM = std::max({a.taggedSizeM, std::abs(t->widthM() - to.widthM), std::abs(t->heightM() - to.heightM)});
             a.taggedCentreM = std::max(a.taggedCentreM, (t->centre - to.centre).norm());
         }
+    }
+    a.moldingsTruth = int(truth.moldings.size());
+    a.moldingsFound = int(r.moldings.size());
+    for (const auto& tm : truth.moldings) {
+        const auto kind = structure::parseMoldingKind(tm.kind).value();
+        const auto wall = wallOf.find(tm.wall);
+        if (wall == wallOf.end()) continue;
+        const structure::Molding* best = nullptr;
+        double bestOverlap = 0;
+        for (const auto& m : r.moldings) {
+            if (m.wall != wall->second || m.kind != kind) continue;
+            if (kind == structure::MoldingKind::Architrave) {
+                if (auto o = openingOf.find(tm.opening); o != openingOf.end() && o->second == m.opening) best = &m;
+                continue;
+            }
+            if (double overlap = std::min(m.u1, tm.u1) - std::max(m.u0, tm.u0); overlap > bestOverlap) { bestOverlap = overlap; best = &m; }
+        }
+        if (!best) continue;
+        ++a.moldingsMatched;
+        a.moldingProfileM = std::max(a.moldingProfileM, std::abs(best->profileM - tm.profileM));
+        a.moldingDepthM = std::max(a.moldingDepthM, std::abs(best->depthM - tm.depthM));
+        if (kind != structure::MoldingKind::Architrave)
+            a.moldingLengthM = std::max({a.moldingLengthM, tm.lengthM - best->lengthM, best->lengthM - best->hiddenM - tm.lengthM});
     }
 }
 
@@ -178,6 +209,11 @@ int main(int argc, char** argv) {
                     "%.1f mm, %.1f mm); with tags %.1f mm, %.1f mm; walls with EPC %d\n",
                     a.openingsFound, a.openingsMatched, a.openingsTruth, a.kindsRight, a.openingSizeM * 1000, a.openingCentreM * 1000,
                     a.firmSizeM * 1000, a.firmCentreM * 1000, a.taggedSizeM * 1000, a.taggedCentreM * 1000, a.taggedWallsWithEpc);
+        if (a.moldingsTruth > 0 || a.moldingsFound > 0)
+            std::printf("          moldings %d found, %d/%d matched; max profile err %.1f mm, depth %.1f mm, run length beyond its hidden "
+                        "share %.1f mm\n",
+                        a.moldingsFound, a.moldingsMatched, a.moldingsTruth, a.moldingProfileM * 1000, a.moldingDepthM * 1000,
+                        a.moldingLengthM * 1000);
 
         // Voxel grid, side by side: ours (merge + transform included) and PCL's on the merged cloud.
         t0 = Clock::now();
