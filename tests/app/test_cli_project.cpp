@@ -85,23 +85,29 @@ TEST(CliProject, RunCreatesThenUpdatesAProjectAndInfoSummarisesIt) {
     EXPECT_GT(regs->front().poses[1].worldFromScan->translation().norm(), 0.1);
 }
 
+// Its own folder: the other tests start by clearing kTmp, and ctest runs them side by side (the
+// junk file once vanished under this test).
 TEST(CliProject, InfoRefusesBadFilesWithOneLineNamingThem) {
-    fs::create_directories(kTmp);
-    const auto junk = kTmp / "junk.stproj";
+    const fs::path tmp = kTmp.parent_path() / "cli-project-refuse";
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    const auto junk = tmp / "junk.stproj";
     std::ofstream(junk) << "not a project";
     auto r = runProcess(kCli, {"project", "info", junk.string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find(junk.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("not a SQLite database"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    r = runProcess(kCli, {"project", "info", (kTmp / "absent.stproj").string()});
+    r = runProcess(kCli, {"project", "info", (tmp / "absent.stproj").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(runProcess(kCli, {"project"}).exitCode, 2);
     EXPECT_EQ(runProcess(kCli, {"project", "info"}).exitCode, 2);
     // run into a file that is not a project: refused, and the file is left alone.
-    r = runProcess(kCli, {"run", (kTmp / "sim" / "scan_00.ply").string(), "--out", (kTmp / "o").string(), "--project",
-                          junk.string()});
+    const auto scan = tmp / "scan.xyz";
+    std::ofstream(scan) << "0 0 0\n1 0 0\n0 1 0\n";
+    r = runProcess(kCli, {"run", scan.string(), "--out", (tmp / "o").string(), "--project", junk.string()});
     EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find(junk.string()), std::string::npos) << r.err; // refused for the project, not the scan
     std::ifstream in(junk);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     EXPECT_EQ(text, "not a project");
