@@ -205,7 +205,7 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
 }
 
 Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, double sigma, int threads,
-                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals) {
+                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals, double relative) {
     const std::size_t n = cloud.size();
     std::vector<std::uint8_t> keep(n, 1);
     if (normals) normals->clear();
@@ -216,6 +216,8 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
     Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     ctx.report(0.2);
     std::vector<float> meanDist(n);
+    const std::size_t kk = std::size_t(k);
+    std::vector<std::uint32_t> neighbours(relative > 0 ? n * kk : 0); // k per point; the point itself pads a short list
     std::atomic<bool> stop{false};
     detail::parallelChunks(n, threads, [&](std::size_t b, std::size_t e, std::size_t) {
         std::vector<std::uint32_t> idx(std::size_t(k) + 1);
@@ -226,6 +228,8 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
             double sum = 0;
             for (std::size_t j = 1; j < got; ++j) sum += std::sqrt(double(d2[j])); // j = 0 is the point itself
             meanDist[i] = got > 1 ? float(sum / double(got - 1)) : 0.f;
+            if (!neighbours.empty())
+                for (std::size_t j = 0; j < kk; ++j) neighbours[i * kk + j] = j + 1 < got ? idx[j + 1] : std::uint32_t(i);
             if (normals && got >= 3) {
                 const Eigen::Vector3f nrm = pcaNormal(cloud.positions, idx.data(), got);
                 (*normals)[i] = nrm.z() < 0 ? Eigen::Vector3f(-nrm) : nrm;
@@ -238,7 +242,15 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
     mean /= double(n);
     const double sd = std::sqrt(std::max(0.0, sq / double(n) - mean * mean));
     const double limit = mean + sigma * sd;
-    for (std::size_t i = 0; i < n; ++i) keep[i] = meanDist[i] <= limit ? 1 : 0;
+    std::vector<float> theirs(kk);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (meanDist[i] <= limit) continue;
+        keep[i] = 0;
+        if (neighbours.empty()) continue;
+        for (std::size_t j = 0; j < kk; ++j) theirs[j] = meanDist[neighbours[i * kk + j]];
+        std::nth_element(theirs.begin(), theirs.begin() + std::ptrdiff_t(kk / 2), theirs.end());
+        if (meanDist[i] <= relative * theirs[kk / 2]) keep[i] = 2;
+    }
     ctx.report(1.0);
     return keep;
 }
@@ -246,8 +258,11 @@ Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, 
 void compact(MergedCloud& m, const std::vector<std::uint8_t>& keep) {
     std::size_t w = 0;
     const bool normals = m.cloud.normals.size() == m.cloud.positions.size();
+    m.sparse.clear();
+    if (std::find(keep.begin(), keep.end(), std::uint8_t(2)) != keep.end()) m.sparse.assign(m.cloud.positions.size(), 0);
     for (std::size_t i = 0; i < m.cloud.positions.size(); ++i) {
         if (!keep[i]) continue;
+        if (!m.sparse.empty()) m.sparse[w] = keep[i] == 2;
         m.cloud.positions[w] = m.cloud.positions[i];
         if (normals) m.cloud.normals[w] = m.cloud.normals[i];
         m.scanMask[w] = m.scanMask[i];
@@ -256,6 +271,7 @@ void compact(MergedCloud& m, const std::vector<std::uint8_t>& keep) {
     m.cloud.positions.resize(w);
     if (normals) m.cloud.normals.resize(w);
     m.scanMask.resize(w);
+    if (!m.sparse.empty()) m.sparse.resize(w);
 }
 
 } // namespace scantag::structure

@@ -16,6 +16,9 @@ namespace scantag::structure {
 struct MergedCloud {
     Cloud cloud;                           // world frame (origin = first scanner, rounded to 1 m)
     std::vector<std::uint32_t> scanMask;   // per point: bit s set when scan s contributed
+    // Per point, when statisticalInliers' relative test kept any: 1 where only it kept the point
+    // (a sparse far or grazing surface). Empty otherwise.
+    std::vector<std::uint8_t> sparse;
     std::vector<Eigen::Vector3d> scanners; // world position of each scanner
     std::size_t inputPoints = 0;
     std::size_t droppedNonFinite = 0;
@@ -31,11 +34,17 @@ Result<MergedCloud> voxelMerge(std::span<const Scan> scans, double voxelSizeM, i
 // k = 0 keeps every point. With `normals`, each point's normal (the least-variance direction of
 // the same k neighbours and itself, z >= 0) comes out of the same searches; it stays empty when
 // k = 0.
+// relative > 0 also asks the point's neighbours: an outlier by the global test stays when its mean
+// distance is at most `relative` times the median of its neighbours' own. A scanner's returns thin
+// out with range and incidence, so a far wall, or a near one seen at a grazing angle, is sparse
+// all over and fails the global test everywhere, while a stray return lies far from neighbours
+// that are close to theirs; such a point's mask entry is 2. relative = 0 is PCL's filter.
 Result<std::vector<std::uint8_t>> statisticalInliers(const Cloud& cloud, int k, double sigma, int threads,
-                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals = nullptr);
+                                                     const TaskContext& ctx, std::vector<Eigen::Vector3f>* normals = nullptr,
+                                                     double relative = 0);
 
 // Keeps the points whose mask entry is non-zero, in order (positions, normals when present, and the
-// scan mask together).
+// scan mask together); `sparse` marks those whose entry is 2.
 void compact(MergedCloud& merged, const std::vector<std::uint8_t>& keep);
 
 } // namespace scantag::structure

@@ -72,7 +72,7 @@ Result<StructureResult> detectStructure(std::span<const Scan> scans, const Struc
         // The normals come with the outlier filter's searches; the top view uses them to leave out
         // horizontal surfaces (a ceiling that is not flat, tops of furniture) in its band.
         auto keep = statisticalInliers(merged->cloud, p.outlierNeighbours, p.outlierSigma, p.threads, ctx.sub(0.25, 0.45),
-                                       &merged->cloud.normals);
+                                       &merged->cloud.normals, p.outlierRelative);
         if (!keep) return keep.error();
         compact(*merged, *keep);
         out.times.outliersS = since(tOutliers);

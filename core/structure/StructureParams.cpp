@@ -8,6 +8,9 @@ ParameterSet structureParameters() {
         P::real("voxel_size_m", "Voxel size", "m", 0.02, 0.005, 0.2, "Downsampling grid for the detection stages"),
         P::integer("outlier_neighbours", "Outlier neighbours", "", 8, 0, 64, "k of the statistical outlier filter; 0 turns it off"),
         P::real("outlier_sigma", "Outlier sigma", "", 3.0, 0.5, 20, "Drop points whose mean k-NN distance exceeds mean + sigma * std"),
+        P::real("outlier_relative", "Outlier neighbour ratio", "", 2.0, 0.0, 20,
+                "Keep such a point when its mean k-NN distance is at most this times its neighbours' (a far or grazing "
+                "surface is sparse all over); 0 drops them all, as PCL's filter"),
         P::real("plane_band_m", "Plane band", "m", 0.03, 0.005, 0.2, "Half-width of the band of points fitted to floor, ceiling and walls"),
         P::real("histogram_bin_m", "Height histogram bin", "m", 0.01, 0.002, 0.1),
         P::real("top_view_cell_m", "Top-view cell", "m", 0.02, 0.005, 0.2, "Pixel size of the top-view image I"),
@@ -21,7 +24,7 @@ ParameterSet structureParameters() {
         P::real("min_opening_size_m", "Minimum opening size", "m", 0.3, 0.05, 3.0),
         P::real("door_floor_gap_m", "Door floor gap", "m", 0.1, 0.0, 0.5, "An opening starting this close to the floor is a door"),
         P::real("hole_max_depth_m", "Hole depth", "m", 4.0, 0.2, 50.0,
-                "A sill opening that looks into space closer than this is a hole (interior), otherwise a window"),
+                "A sill opening whose interior is three quarters seen closer than this is a hole (interior), otherwise a window"),
         P::boolean("detect_moldings", "Detect moldings", true, "Skirting boards, crown moldings and architraves around openings"),
         P::real("molding_min_depth_m", "Molding minimum depth", "m", 0.006, 0.002, 0.03,
                 "A molding stands at least this far proud of the wall; posters and paint stay below it"),
@@ -41,6 +44,7 @@ StructureParams StructureParams::from(const ParameterSet& s) {
     p.voxelSizeM = s.getDouble("voxel_size_m");
     p.outlierNeighbours = int(s.getInt("outlier_neighbours"));
     p.outlierSigma = s.getDouble("outlier_sigma");
+    p.outlierRelative = s.getDouble("outlier_relative");
     p.planeBandM = s.getDouble("plane_band_m");
     p.histogramBinM = s.getDouble("histogram_bin_m");
     p.topViewCellM = s.getDouble("top_view_cell_m");

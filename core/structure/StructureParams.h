@@ -12,6 +12,7 @@ struct StructureParams {
     double voxelSizeM = 0.02;
     int outlierNeighbours = 8;
     double outlierSigma = 3.0;
+    double outlierRelative = 2.0;    // 0: PCL's global test alone (see statisticalInliers)
     double planeBandM = 0.03;        // floor/ceiling/wall inlier half-band
     double histogramBinM = 0.01;
     double topViewCellM = 0.02;

@@ -129,6 +129,10 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 // cleared region (0.5 m) cuts such wedges off where they are narrower than that.
 // A scan that saw only part of the way round (PCL's room scans see all of it, the pump room E57
 // of pye57 a quarter) cannot bound a room: then the result is empty and `why` says so.
+// Returns kept only for being on a sparse surface (MergedCloud::sparse) clear no space: in a scan
+// this sparse they are the few far ones seen through an opening, and their rays would clear
+// wedges beyond it too wide for the cut to take off (PCL's room_scan2 grew a notch of three
+// false walls beyond its end wall).
 cv::Mat carvedRoom(const MergedCloud& m, const StructureResult& out, double cell, double bandM, const Eigen::Vector2d& o, int rows,
                    int cols, const Eigen::AlignedBox2d& limit, std::string& why) {
     const Cloud& c = m.cloud;
@@ -140,6 +144,7 @@ cv::Mat carvedRoom(const MergedCloud& m, const StructureResult& out, double cell
     for (std::size_t i = 0; i < c.size(); ++i) {
         const Eigen::Vector3d q = c.pointD(i);
         if (out.floor.heightAbove(q) < 0.1 || out.ceiling.heightAbove(q) > -0.04 || !limit.contains(q.head<2>())) continue;
+        if (!m.sparse.empty() && m.sparse[i]) continue;
         const cv::Point to(int((q.x() - o.x()) / cell), int((q.y() - o.y()) / cell));
         const std::uint32_t mask = i < m.scanMask.size() ? m.scanMask[i] : ~std::uint32_t(0);
         for (std::size_t s = 0; s < from.size(); ++s) {
@@ -299,7 +304,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         Eigen::AlignedBox2d bounds = box;
         for (std::size_t i = 0; i < c.size(); ++i) {
             const Eigen::Vector3d q = c.pointD(i);
-            if (limit.contains(q.head<2>())) bounds.extend(q.head<2>());
+            if (limit.contains(q.head<2>()) && (merged.sparse.empty() || !merged.sparse[i])) bounds.extend(q.head<2>());
         }
         frame(bounds);
         if (cols <= kMaxImageSide && rows <= kMaxImageSide) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace scantag::structure {
@@ -88,6 +89,45 @@ TEST(StatisticalOutliers, DropsIsolatedPointsKeepsThePlane) {
     std::size_t kept = 0;
     for (std::size_t i = 0; i + 2 < c.size(); ++i) kept += (*keep)[i];
     EXPECT_GT(kept, 9900u);
+}
+
+// A scanner's returns thin out with range and incidence: a wall 70 degrees off the line of sight
+// 5 m away gets a column of returns every 8 cm. PCL's global test drops all of them (they are
+// sparse compared with the dense floor); the relative test keeps them, and still drops a stray
+// return whose neighbours are dense.
+TEST(StatisticalOutliers, ASparseSurfaceStaysStrayReturnsGo) {
+    Cloud c;
+    for (int i = 0; i < 150; ++i)
+        for (int j = 0; j < 150; ++j) c.positions.emplace_back(i * 0.02f, j * 0.02f, 0.f);
+    const std::size_t dense = c.size();
+    for (int i = 0; i < 40; ++i)
+        for (int k = 0; k < 8; ++k) c.positions.emplace_back(i * 0.08f, 5.f, 2.f + k * 0.02f);
+    const std::size_t sparse = c.size();
+    c.positions.emplace_back(1.5f, 1.5f, 0.1f); // strays 10-15 cm above the floor
+    c.positions.emplace_back(1.0f, 2.0f, 0.15f);
+    auto count = [&](const std::vector<std::uint8_t>& keep, std::size_t from, std::size_t to) {
+        std::size_t n = 0;
+        for (std::size_t i = from; i < to; ++i) n += keep[i] != 0;
+        return n;
+    };
+    auto pcl = statisticalInliers(c, 8, 3.0, 2, {});
+    ASSERT_TRUE(pcl);
+    EXPECT_LT(count(*pcl, dense, sparse), (sparse - dense) / 4); // the bug: most of the wall goes
+    auto rel = statisticalInliers(c, 8, 3.0, 2, {}, nullptr, 2.0);
+    ASSERT_TRUE(rel);
+    EXPECT_EQ(count(*rel, dense, sparse), sparse - dense);
+    EXPECT_GT(count(*rel, 0, dense), dense - 10);
+    EXPECT_EQ((*rel)[sparse], 0);
+    EXPECT_EQ((*rel)[sparse + 1], 0);
+    for (std::size_t i = dense; i < sparse; ++i)
+        if ((*pcl)[i] == 0) EXPECT_EQ((*rel)[i], 2) << i; // kept by the relative test alone: marked so
+    // compact() carries the mark into MergedCloud::sparse.
+    MergedCloud m;
+    m.cloud = c;
+    m.scanMask.assign(c.size(), 1u);
+    compact(m, *rel);
+    ASSERT_EQ(m.sparse.size(), m.cloud.size());
+    EXPECT_EQ(std::size_t(std::count(m.sparse.begin(), m.sparse.end(), 1)), count(*rel, 0, c.size()) - count(*pcl, 0, c.size()));
 }
 
 // The normals the top view filters on: up on a floor, horizontal on a wall (here the plane x = 0.3,
