@@ -17,16 +17,20 @@ namespace {
 
 constexpr double kMinStoreyM = 1.8, kMaxStoreyM = 10.0;
 
-// Least-squares plane through the points within band of z0, twice (second pass about the fit).
+// Least-squares plane through the points within band of z0, then again about each fit. A plane
+// that is not level (an unlevelled rig) meets the first, level band only in a strip, and each
+// pass takes in more of it: the passes go on while the normal still turns, with the full band,
+// and the last two use half of it.
 HorizontalPlane fitHorizontal(const Cloud& c, double z0, double band) {
     HorizontalPlane h;
     Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
     Eigen::Vector3d centroid(0, 0, z0);
-    for (int pass = 0; pass < 3; ++pass) {
+    constexpr int kMaxPasses = 12;
+    for (int pass = 0, narrow = 0; pass < kMaxPasses && narrow < 3; ++pass) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
         Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
         std::size_t count = 0;
-        const double bandNow = pass == 0 ? band : 0.5 * band;
+        const double bandNow = narrow > 0 ? 0.5 * band : band;
         for (const auto& pf : c.positions) {
             const Eigen::Vector3d q = pf.cast<double>() + c.origin;
             if (std::abs(n.dot(q - centroid)) > bandNow) continue;
@@ -41,6 +45,8 @@ HorizontalPlane fitHorizontal(const Cloud& c, double z0, double band) {
         Eigen::Vector3d normal = es.eigenvectors().col(0);
         if (normal.z() < 0) normal = -normal;
         if (normal.z() < std::cos(10.0 * M_PI / 180.0)) break; // not horizontal: keep the previous fit
+        // Settled (turned by less than 0.01 degrees), or out of passes for the full band.
+        if (narrow > 0 || normal.dot(n) > std::cos(1e-2 * M_PI / 180.0) || pass + 3 >= kMaxPasses) ++narrow;
         n = normal;
         centroid = mean;
         h.points = count;
