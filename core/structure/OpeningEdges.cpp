@@ -27,16 +27,23 @@ constexpr double kBinM = 0.002;
 constexpr double kPeakHalfM = 0.005;      // reveal returns kept around the peak
 constexpr std::size_t kMinRevealPoints = 15;
 constexpr double kPeakOverBackground = 4; // the wall side's 'behind the face' level (a plane off by noise)
+// How far onto the wall the label image's edge can lie from the reveal. A return on the reveal
+// within label_on_plane_m of the plane counts as wall, so a reveal seen at angle a from the
+// wall's normal fills a strip of label_on_plane_m * tan(a) inside the opening with wall: 3 cm at
+// 45 degrees, 8 cm at 70. The label image's edge is therefore never further out than a cell and
+// a half, but it can be that far in.
+constexpr double kWallSideSearchM = 0.09;
+constexpr double kBackgroundM = 0.03;     // the wall side's level is read this far beyond the search
 
 enum class Side { Left, Right, Bottom, Top };
 
 // Where on the edge's normal s (positive into the opening, 0 at the current edge) the reveal
-// lies, or NaN. pts: s of the reveal-band returns with s in [-reach, search]; the wall side
-// beyond -search, where there is any, gives the level a reveal must stand above.
-double revealOffset(const std::vector<float>& pts, double searchM, double reachM) {
+// lies, within [-outM, inM], or NaN. pts: s of the reveal-band returns with s in [-reach, inM];
+// the wall side beyond -outM, where there is any, gives the level a reveal must stand above.
+double revealOffset(const std::vector<float>& pts, double inM, double outM, double reachM) {
     if (pts.size() < kMinRevealPoints) return std::nan("");
     const double lo = -reachM;
-    const int bins = int(std::ceil((searchM - lo) / kBinM));
+    const int bins = int(std::ceil((inM - lo) / kBinM));
     std::vector<int> h(std::size_t(bins), 0);
     for (float s : pts) {
         const int b = int(std::floor((s - lo) / kBinM));
@@ -51,12 +58,12 @@ double revealOffset(const std::vector<float>& pts, double searchM, double reachM
     auto centre = [&](int b) { return lo + (b + 0.5) * kBinM; };
     double background = 0;
     int nb = 0;
-    for (int b = 0; b < bins && centre(b) < -searchM - kPeakHalfM; ++b, ++nb) background += window(b);
+    for (int b = 0; b < bins && centre(b) < -outM - kPeakHalfM; ++b, ++nb) background += window(b);
     background = nb ? background / nb : 0.0;
     const double need = std::max(double(kMinRevealPoints), kPeakOverBackground * std::max(1.0, background));
     // The first peak from the wall's side: anything further in is behind the reveal's start.
     for (int b = 0; b < bins; ++b) {
-        if (std::abs(centre(b)) > searchM) continue;
+        if (centre(b) < -outM || centre(b) > inM) continue;
         const int n = window(b);
         if (n < need || (b > 0 && window(b - 1) > n) || (b + 1 < bins && window(b + 1) > n)) continue;
         std::vector<float> near;
@@ -74,13 +81,13 @@ double revealOffset(const std::vector<float>& pts, double searchM, double reachM
 Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx) {
     if (out.openings.empty()) return {};
     const std::vector<WallFrame> frames = wallFrames(out);
-    // Each firm edge's search strip: across it, from `reach` onto the wall to `search` into the
-    // opening; along it, the opening's middle (its corners are where two reveals and their
-    // shadows meet). The label image's edge is within a cell and a half of the true one. A strip
+    // Each firm edge's search strip: across it, the reveal is looked for from `out` onto the wall
+    // to `in` into the opening, and the wall side's level read on to `reach`; along it, the
+    // opening's middle (its corners are where two reveals and their shadows meet). A strip
     // reaches no further into its opening than a quarter of it, so an edge cannot find the
     // opposite reveal, and no further onto the wall than half way to the next opening beyond
     // it, so it cannot find that opening's reveal (a pier between a door and a window).
-    struct Strip { std::size_t opening; Side side; double search, reach, a0, a1; };
+    struct Strip { std::size_t opening; Side side; double in, out, reach, a0, a1; };
     std::vector<std::vector<Strip>> strips(frames.size());
     for (std::size_t w = 0; w < frames.size(); ++w) {
         const Wall& wall = *frames[w].wall;
@@ -104,8 +111,9 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
             };
             const double mu = std::min(0.1, 0.2 * o.widthM()), mz = std::min(0.1, 0.2 * o.heightM());
             const double su = std::min(cellSearch, 0.25 * o.widthM()), sz = std::min(cellSearch, 0.25 * o.heightM());
-            auto add = [&](Side side, double search, double a0, double a1) {
-                strips[w].push_back({i, side, search, std::min(2 * search, 0.5 * gap(side)), a0, a1});
+            auto add = [&](Side side, double in, double a0, double a1) {
+                const double reach = std::min(std::max(in, kWallSideSearchM) + kBackgroundM, 0.5 * gap(side));
+                strips[w].push_back({i, side, in, std::min(std::max(in, kWallSideSearchM), reach), reach, a0, a1});
             };
             if (o.firmLeft) add(Side::Left, su, o.z0 + mz, o.z1 - mz);
             if (o.firmRight) add(Side::Right, su, o.z0 + mz, o.z1 - mz);
@@ -121,7 +129,7 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
         if (along < st.a0 || along > st.a1) return false;
         const double x = st.side == Side::Left ? u - o.u0 : st.side == Side::Right ? o.u1 - u
                        : st.side == Side::Bottom ? v - o.z0 : o.z1 - v;
-        if (x < -st.reach || x > st.search) return false;
+        if (x < -st.reach || x > st.in) return false;
         s = float(x);
         return true;
     };
@@ -138,7 +146,7 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
         for (const Hit& h : hits[w]) byStrip[h.strip].push_back(h.s);
         for (std::size_t k = 0; k < strips[w].size(); ++k) {
             const Strip& st = strips[w][k];
-            const double s = revealOffset(byStrip[k], st.search, st.reach);
+            const double s = revealOffset(byStrip[k], st.in, st.out, st.reach);
             if (std::isnan(s)) continue;
             // At a firm edge the wall is seen up to the edge, so the seen extent is the edge.
             Opening& o = out.openings[st.opening];
