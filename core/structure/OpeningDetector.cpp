@@ -22,6 +22,11 @@ constexpr double kWallFractionStop = 0.1; // a row/column this much wall surface
 constexpr double kMinEmptyOfObserved = 0.7;
 // A reveal (jamb, sill, head) seen obliquely from the scanners covers up to this many cells.
 constexpr int kRevealCells = 4;
+// Returns no deeper than this behind the plane can be the reveal itself, which is the wall's
+// thickness deep: seen at 60 degrees or more, a 15 cm reveal reaches 25 cm and more into the
+// opening, past kRevealCells, and its cells say nothing of the space behind. Walls thicker
+// than this are rare indoors; a space behind shallower than this (a niche) reads as a window.
+constexpr float kRevealDepthM = 0.35f;
 
 struct Box { int c0, c1, r0, r1; }; // inclusive cells
 
@@ -166,25 +171,31 @@ Status detectOpenings(const StructureParams& p, const std::vector<WallEvidence>&
             o.seenZ0 = std::max(er0 * cell, o.z0);
             o.seenZ1 = std::min((er1 + 1) * cell, o.z1);
             // What lies behind is measured away from the reveal (its returns are only the wall's
-            // thickness deep). A rim of seen-through cells around an interior nothing came back
-            // from means the space behind is beyond range: outside, a window.
+            // thickness deep): off the rim, and deeper than a reveal reaches. A rim of seen-through
+            // cells around an interior nothing came back from means the space behind is beyond
+            // range: outside, a window. Behind a hole is a room or a corridor, whose surfaces end
+            // nearly every ray within reach; through a window many go on to a facade or the ground
+            // far off, while the ground close under the sill can end the rest nearer than a
+            // corridor's far wall. So a hole needs three quarters of its interior within reach.
             // depthBehindM stays the median over all seen-through cells (what the model reports).
             std::vector<float> depths, inner;
             for (int r = b.r0; r <= b.r1; ++r)
                 for (int c = b.c0; c <= b.c1; ++c) {
                     if (img.at(c, r) != CellLabel::Empty) continue;
                     depths.push_back(ev.depthBehind[at(c, r)]);
-                    if (r >= er0 + kRevealCells && r <= er1 - kRevealCells && c >= ec0 + kRevealCells && c <= ec1 - kRevealCells)
+                    if (r >= er0 + kRevealCells && r <= er1 - kRevealCells && c >= ec0 + kRevealCells && c <= ec1 - kRevealCells &&
+                        depths.back() > kRevealDepthM)
                         inner.push_back(depths.back());
                 }
-            auto median = [](std::vector<float>& v) {
-                std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-                return double(v[v.size() / 2]);
+            auto quantile = [](std::vector<float>& v, double q) {
+                const auto k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
+                std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+                return double(v[k]);
             };
-            o.depthBehindM = median(depths);
+            o.depthBehindM = quantile(depths, 0.5);
             const bool beyondRange = inner.empty();
             if (o.z0 <= p.doorFloorGapM) { o.kind = OpeningKind::Door; o.z0 = 0; o.seenZ0 = std::min(o.seenZ0, p.doorFloorGapM); }
-            else o.kind = !beyondRange && median(inner) < p.holeMaxDepthM ? OpeningKind::Hole : OpeningKind::Window;
+            else o.kind = !beyondRange && quantile(inner, 0.75) < p.holeMaxDepthM ? OpeningKind::Hole : OpeningKind::Window;
             // An opening from floor to ceiling leaves no wall above it, yet the wall was found by its
             // surface near the ceiling: what the label image shows as seen through from top to
             // bottom is a wall the rays missed (a sparse scan, a rig off level), not an opening.
