@@ -1,11 +1,11 @@
 // Columns are the islands of the top view (free-standing things that reach the ceiling band).
 // An island counts as a column only when its footprint holds points over most of the storey's
-// height, which rules out lamps and anything else hanging from the ceiling. The cross-section
-// is fitted twice, as a circle (algebraic least squares) and as a square (minimum-area
-// rectangle), and the better fit decides the kind.
+// height, which rules out lamps and anything else hanging from the ceiling; the returns of a wall
+// beside an island are not its own (a curtain hung close under the ceiling is an island a few
+// centimetres off its wall, and the wall fills its height). The cross-section is fitted twice, as
+// a circle (algebraic least squares) and as a square, and the better fit decides the kind; a
+// "square" whose sides differ, or a circle the points do not follow, is no column.
 #include "core/structure/Stages.h"
-
-#include <opencv2/imgproc.hpp>
 
 #include <Eigen/Dense>
 
@@ -18,12 +18,17 @@ namespace {
 
 constexpr int kHeightBins = 20;
 constexpr double kMinHeightCoverage = 0.7;
+constexpr double kWallClearM = 0.04;      // returns this close to a wall's plane are the wall's
+constexpr double kMaxSideRatio = 1.25;    // a square column's two sides agree within this
+constexpr double kMaxCircleRmsShare = 0.15; // a cylinder's returns lie within this share of its radius
 
-double rectResidual(const std::vector<Eigen::Vector2d>& pts, const cv::RotatedRect& r) {
-    const double a = r.angle * M_PI / 180.0;
+struct Rect { Eigen::Vector2d centre; double w = 0, h = 0, angleDeg = 0; };
+
+double rectResidual(const std::vector<Eigen::Vector2d>& pts, const Rect& r) {
+    const double a = r.angleDeg * M_PI / 180.0;
     const Eigen::Vector2d ex(std::cos(a), std::sin(a)), ey(-std::sin(a), std::cos(a));
-    const Eigen::Vector2d c(r.center.x, r.center.y);
-    const double hx = 0.5 * r.size.width, hy = 0.5 * r.size.height;
+    const Eigen::Vector2d& c = r.centre;
+    const double hx = 0.5 * r.w, hy = 0.5 * r.h;
     double sq = 0;
     for (const auto& p : pts) {
         const double x = std::abs(ex.dot(p - c)), y = std::abs(ey.dot(p - c));
@@ -33,11 +38,57 @@ double rectResidual(const std::vector<Eigen::Vector2d>& pts, const cv::RotatedRe
     return std::sqrt(sq / double(pts.size()));
 }
 
+// The bounding rectangle at `angleDeg`, between the 0.5% and 99.5% quantiles on each axis (a stray
+// return does not stretch it).
+Rect boundsAt(const std::vector<Eigen::Vector2d>& pts, double angleDeg, std::vector<double>& x, std::vector<double>& y) {
+    const double a = angleDeg * M_PI / 180.0;
+    const Eigen::Vector2d ex(std::cos(a), std::sin(a)), ey(-std::sin(a), std::cos(a));
+    x.resize(pts.size());
+    y.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) { x[i] = ex.dot(pts[i]); y[i] = ey.dot(pts[i]); }
+    auto range = [&](std::vector<double>& v) {
+        const std::size_t k = v.size() / 200;
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        const double lo = v[k];
+        std::nth_element(v.begin(), v.end() - 1 - std::ptrdiff_t(k), v.end());
+        return std::make_pair(lo, v[v.size() - 1 - k]);
+    };
+    const auto [x0, x1] = range(x);
+    const auto [y0, y1] = range(y);
+    return {0.5 * (x0 + x1) * ex + 0.5 * (y0 + y1) * ey, x1 - x0, y1 - y0, angleDeg};
+}
+
+// The rectangle whose outline the points lie on best, over every orientation (0.5 degree steps,
+// then 0.05 about the best). Not the minimum-area one: a column seen from one side shows two
+// faces, an L, whose minimum-area rectangle may as well stand on the L's diagonal.
+Rect bestRectangle(const std::vector<Eigen::Vector2d>& pts) {
+    std::vector<double> x, y;
+    Rect best;
+    double bestRes = 1e300;
+    auto tryAt = [&](double deg) {
+        const Rect r = boundsAt(pts, deg, x, y);
+        if (const double res = rectResidual(pts, r); res < bestRes) { bestRes = res; best = r; }
+    };
+    for (int k = 0; k < 180; ++k) tryAt(0.5 * k);
+    const double coarse = best.angleDeg;
+    for (int k = -10; k <= 10; ++k) tryAt(coarse + 0.05 * k);
+    best.angleDeg = std::fmod(best.angleDeg + 360.0, 90.0);
+    return best;
+}
+
 } // namespace
 
 Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, const StructureParams& p,
                      StructureResult& out) {
     out.columns.clear();
+    auto onWall = [&](const Eigen::Vector2d& q) {
+        for (const Wall& w : out.walls) {
+            const Eigen::Vector2d e = w.end - w.start;
+            const double u = e.dot(q - w.start) / std::max(e.squaredNorm(), 1e-18);
+            if (u > 0 && u < 1 && std::abs(w.plane.head<2>().dot(q) + w.plane.w()) < kWallClearM) return true;
+        }
+        return false;
+    };
     const double zLo = out.floor.z + 0.1, zHi = out.ceiling.z - 0.1;
     // One column can leave several holes in the top view (a scanner's line of sight splitting its
     // shadow), so overlapping island boxes are one candidate; otherwise it is found twice.
@@ -67,7 +118,7 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
         std::array<int, kHeightBins> bins{};
         for (const auto& pf : c.positions) {
             const Eigen::Vector3d q = pf.cast<double>() + c.origin;
-            if (q.z() < zLo || q.z() > zHi || !box.contains(q.head<2>())) continue;
+            if (q.z() < zLo || q.z() > zHi || !box.contains(q.head<2>()) || onWall(q.head<2>())) continue;
             pts.push_back(q.head<2>());
             ++bins[std::size_t(std::min(kHeightBins - 1, int((q.z() - zLo) / (zHi - zLo) * kHeightBins)))];
         }
@@ -88,23 +139,21 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
         double circleSq = 0;
         for (const auto& q : pts) circleSq += std::pow((q - cc).norm() - radius, 2);
         const double circleRms = std::sqrt(circleSq / double(pts.size()));
-        std::vector<cv::Point2f> cvPts;
-        for (const auto& q : pts) cvPts.emplace_back(float(q.x() - mid.x()), float(q.y() - mid.y()));
-        cv::RotatedRect rr = cv::minAreaRect(cvPts);
-        rr.center.x += float(mid.x());
-        rr.center.y += float(mid.y());
+        const Rect rr = bestRectangle(pts);
         const double rectRms = rectResidual(pts, rr);
         Column col;
         if (circleRms <= rectRms) {
+            if (circleRms > kMaxCircleRmsShare * radius) continue;
             col.kind = ColumnKind::Cylinder;
             col.centre = cc;
             col.sizeM = 2 * radius;
             col.rmsM = circleRms;
         } else {
+            if (std::max(rr.w, rr.h) > kMaxSideRatio * std::min(rr.w, rr.h)) continue;
             col.kind = ColumnKind::Square;
-            col.centre = Eigen::Vector2d(rr.center.x, rr.center.y);
-            col.sizeM = 0.5 * (rr.size.width + rr.size.height);
-            col.yawDeg = std::fmod(double(rr.angle) + 360.0, 90.0);
+            col.centre = rr.centre;
+            col.sizeM = 0.5 * (rr.w + rr.h);
+            col.yawDeg = rr.angleDeg;
             col.rmsM = rectRms;
         }
         if (col.sizeM < p.columnMinSizeM || col.sizeM > p.columnMaxSizeM) continue;
