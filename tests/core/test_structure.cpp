@@ -156,9 +156,15 @@ TEST_P(StructureOnRoom, PointUseMarksStructureAndOutside) {
 
 INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
                          // L seed 2012 is the bundled sample room (cmake/SampleProject.cmake): its walls once
-                         // failed to close in the top view.
+                         // failed to close in the top view. From a sweep of 60 seeds: in L 7 the outlier filter
+                         // took the returns of a wall seen only at 70 degrees, the top view leaked and a wall
+                         // sat 8 cm in the room; L 5 has a door whose jamb was seen so obliquely its edge
+                         // came out 4 cm in; in L 8 (a window's reveal seen far into it) and skew 5 (the far
+                         // returns through a curtained window filtered out) a window was taken for a hole.
                          ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
                                            Case{RoomLayout::LShaped, 2012}, Case{RoomLayout::Skewed, 3},
+                                           Case{RoomLayout::LShaped, 7}, Case{RoomLayout::LShaped, 5},
+                                           Case{RoomLayout::LShaped, 8}, Case{RoomLayout::Skewed, 5},
                                            Case{RoomLayout::Rectangular, 1, true}, Case{RoomLayout::LShaped, 2, true},
                                            Case{RoomLayout::Skewed, 3, true}),
                          [](const auto& info) {
