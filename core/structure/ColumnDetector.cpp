@@ -20,6 +20,7 @@ constexpr int kHeightBins = 20;
 constexpr double kMinHeightCoverage = 0.7;
 constexpr double kWallClearM = 0.04;      // returns this close to a wall's plane are the wall's
 constexpr double kMaxSideRatio = 1.25;    // a square column's two sides agree within this
+constexpr double kMinPartialSide = 0.3;   // of the full one, the least of a second face seen at a graze
 constexpr double kMaxCircleRmsShare = 0.15; // a cylinder's returns lie within this share of its radius
 
 struct Rect { Eigen::Vector2d centre; double w = 0, h = 0, angleDeg = 0; };
@@ -149,12 +150,31 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
             col.sizeM = 2 * radius;
             col.rmsM = circleRms;
         } else {
-            if (std::max(rr.w, rr.h) > kMaxSideRatio * std::min(rr.w, rr.h)) continue;
             col.kind = ColumnKind::Square;
             col.centre = rr.centre;
             col.sizeM = 0.5 * (rr.w + rr.h);
             col.yawDeg = rr.angleDeg;
             col.rmsM = rectRms;
+            const double longSide = std::max(rr.w, rr.h), shortSide = std::min(rr.w, rr.h);
+            if (longSide > kMaxSideRatio * shortSide) {
+                // Every scanner on one side: one face seen whole, the next only along part of its
+                // width, at a graze. The column is the square on the whole face, and the points
+                // say which of the rectangle's two long sides that face is. A thinner rectangle
+                // (a curtain's pleats) is no column.
+                if (shortSide < kMinPartialSide * longSide) continue;
+                const double a = rr.angleDeg * M_PI / 180.0;
+                Eigen::Vector2d across(std::cos(a), std::sin(a)); // normal to the long sides
+                if (rr.w > rr.h) across = Eigen::Vector2d(-std::sin(a), std::cos(a));
+                std::size_t plus = 0, minus = 0;
+                for (const auto& q : pts) {
+                    const double x = across.dot(q - rr.centre);
+                    plus += std::abs(x - 0.5 * shortSide) < 0.01;
+                    minus += std::abs(x + 0.5 * shortSide) < 0.01;
+                }
+                const double face = plus > minus ? 0.5 * shortSide : -0.5 * shortSide;
+                col.centre = rr.centre + across * (face - std::copysign(0.5 * longSide, face));
+                col.sizeM = longSide;
+            }
         }
         if (col.sizeM < p.columnMinSizeM || col.sizeM > p.columnMaxSizeM) continue;
         col.id = "C" + std::to_string(out.columns.size() + 1);

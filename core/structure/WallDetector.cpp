@@ -64,8 +64,11 @@ double signedArea(const std::vector<Eigen::Vector2d>& poly) {
 // leaf set back in a short wall is also behind the face and may come close.
 constexpr double kDeepBehindM = 0.2;
 constexpr double kDeepModeRatio = 2.0;
+// behindM: how far behind the line the wall still counts as near it. The line is only as good as
+// the top view's cell, and a coarse top view (8 cm cells, closed over 9 of them, as a sparse or
+// grazing scan needs) leaves its boundary up to a cell or two in front of the wall.
 bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double zLo, double zHi,
-             const StructureParams& p, Line2& line, double& rms, std::size_t& count) {
+             const StructureParams& p, double behindM, Line2& line, double& rms, std::size_t& count) {
     const Eigen::Vector2d dir = (b - a).normalized();
     const double len = (b - a).norm();
     const double endGap = std::min(0.15, 0.2 * len); // keep the neighbouring walls' points out
@@ -78,15 +81,15 @@ bool fitSide(const Cloud& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         const double u = dir.dot(xy - a);
         if (u < endGap || u > len - endGap) continue;
         const double d = line.dist(xy);
-        if (d > p.wallAssignM || d < -std::max(p.wallAssignM, kDeepBehindM)) continue;
+        if (d > p.wallAssignM || d < -std::max(behindM, kDeepBehindM)) continue;
         pts.push_back(xy);
         sd.push_back(d);
     }
     // Enough points of its own near the line, as before the deep search: a side whose gap a
     // partial scan bridged must still read as unsupported, whatever lies behind it.
-    if (std::count_if(sd.begin(), sd.end(), [&](double d) { return std::abs(d) <= p.wallAssignM; }) < 20) return false;
-    const double bin = 0.005, lo = -std::max(p.wallAssignM, kDeepBehindM);
-    const int nb = int(std::ceil((p.wallAssignM - lo) / bin)) + 1, nearFrom = int((-p.wallAssignM - lo) / bin);
+    if (std::count_if(sd.begin(), sd.end(), [&](double d) { return d >= -behindM; }) < 20) return false;
+    const double bin = 0.005, lo = -std::max(behindM, kDeepBehindM);
+    const int nb = int(std::ceil((p.wallAssignM - lo) / bin)) + 1, nearFrom = int((-behindM - lo) / bin);
     std::vector<int> hist(std::size_t(nb), 0);
     for (double d : sd) ++hist[std::size_t(std::clamp(int((d - lo) / bin), 0, nb - 1))];
     int nearBin = nearFrom, nearCount = -1, deepBin = 0, deepCount = -1;
@@ -233,6 +236,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     int cols = 0, rows = 0;
     cv::Mat interior;
     std::string openReason;
+    bool carved = false; // the room is the cleared space, not the band's closed region
     // The image over `bounds` at the current cell, with a margin of 4 cells.
     auto frame = [&](const Eigen::AlignedBox2d& bounds) {
         o = bounds.min() - Eigen::Vector2d(4 * cell, 4 * cell);
@@ -310,6 +314,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         if (cols <= kMaxImageSide && rows <= kMaxImageSide) {
             std::string why;
             interior = carvedRoom(merged, out, cell, std::max(band0, 0.4), o, rows, cols, limit, why);
+            carved = !interior.empty();
             if (!interior.empty()) ctx.info("structure: walls: " + openReason + "; the room is the space the scanners' lines of sight cleared instead");
             else openReason += ", and " + why;
         }
@@ -482,7 +487,11 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
         l.c = -l.n.dot(a);
         // A side without enough points of its own (a gap of a partial scan bridged in the top
         // view) keeps its top-view line and reports 0 points, so it reads as unsupported.
-        if (Line2 fitted = l; fitSide(c, a, b, zLo, zHi, p, fitted, rms[i], counts[i])) l = fitted;
+        // The cleared space of a sparse scan ends on the returns themselves, which are few, so
+        // its boundary is not held to the band's cell (PCL's two stations of one room disagree
+        // by 20 cm on its width when it is).
+        const double behind = carved ? p.wallAssignM : std::max(p.wallAssignM, 2 * cell);
+        if (Line2 fitted = l; fitSide(c, a, b, zLo, zHi, p, behind, fitted, rms[i], counts[i])) l = fitted;
         else {
             counts[i] = 0;
             rms[i] = 0;

@@ -160,11 +160,15 @@ INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
                          // took the returns of a wall seen only at 70 degrees, the top view leaked and a wall
                          // sat 8 cm in the room; L 5 has a door whose jamb was seen so obliquely its edge
                          // came out 4 cm in; in L 8 (a window's reveal seen far into it) and skew 5 (the far
-                         // returns through a curtained window filtered out) a window was taken for a hole.
+                         // returns through a curtained window filtered out) a window was taken for a hole; in
+                         // L 29 with moldings a column's shadow on a wall left the top view open until 8 cm
+                         // cells, two walls kept lines 10-12 cm in front of them, and the column, seen on one
+                         // face, was lost.
                          ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
                                            Case{RoomLayout::LShaped, 2012}, Case{RoomLayout::Skewed, 3},
                                            Case{RoomLayout::LShaped, 7}, Case{RoomLayout::LShaped, 5},
                                            Case{RoomLayout::LShaped, 8}, Case{RoomLayout::Skewed, 5},
+                                           Case{RoomLayout::LShaped, 29, true},
                                            Case{RoomLayout::Rectangular, 1, true}, Case{RoomLayout::LShaped, 2, true},
                                            Case{RoomLayout::Skewed, 3, true}),
                          [](const auto& info) {
