@@ -1,4 +1,4 @@
-// An opening's firm edges, measured on the reveal. The label image places an edge inside its
+// An opening's edges, measured on the reveal. The label image places an edge inside its
 // 2 cm boundary cell by the share of rays that went through there, which leaves the openings
 // 0.5-1.5 cm narrower per edge than they are. The full-resolution returns show the edge itself:
 // the reveal (the face of the wall's thickness around the hole) is perpendicular to the wall and
@@ -7,7 +7,7 @@
 // What else can stand just behind the face is spread across the opening (a closed door's leaf,
 // from 5 cm back), or further back still (an open leaf, the space beyond), and so stays out of
 // the band used. An edge whose reveal is hidden from every scanner (it faces away from all of
-// them) keeps the label image's estimate.
+// them, or a curtain covers it) keeps the label image's estimate, and a soft edge stays soft.
 #include "core/structure/Stages.h"
 
 #include "core/structure/WallReturns.h"
@@ -87,7 +87,11 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
     // reaches no further into its opening than a quarter of it, so an edge cannot find the
     // opposite reveal, and no further onto the wall than half way to the next opening beyond
     // it, so it cannot find that opening's reveal (a pier between a door and a window).
-    struct Strip { std::size_t opening; Side side; double in, out, reach, a0, a1; };
+    // A soft edge (the label image's box grew over cells nothing saw, up to the growth's bound) is
+    // looked for from where the seen extent ends back to the bound: when its reveal was seen there
+    // after all (a closed door whose jamb a scanner saw through the opening, with the wall beside
+    // it hidden), it is measured and firm. Behind a curtain there is no reveal to find.
+    struct Strip { std::size_t opening; Side side; double edge, in, out, reach, a0, a1; };
     std::vector<std::vector<Strip>> strips(frames.size());
     for (std::size_t w = 0; w < frames.size(); ++w) {
         const Wall& wall = *frames[w].wall;
@@ -111,24 +115,27 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
             };
             const double mu = std::min(0.1, 0.2 * o.widthM()), mz = std::min(0.1, 0.2 * o.heightM());
             const double su = std::min(cellSearch, 0.25 * o.widthM()), sz = std::min(cellSearch, 0.25 * o.heightM());
-            auto add = [&](Side side, double in, double a0, double a1) {
-                const double reach = std::min(std::max(in, kWallSideSearchM) + kBackgroundM, 0.5 * gap(side));
-                strips[w].push_back({i, side, in, std::min(std::max(in, kWallSideSearchM), reach), reach, a0, a1});
+            auto add = [&](Side side, bool firm, double bound, double seen, double in, double a0, double a1) {
+                const double out = firm ? kWallSideSearchM : std::min(kWallSideSearchM, std::abs(seen - bound) + 0.01);
+                const double reach = std::min(std::max(in, out) + kBackgroundM, 0.5 * gap(side));
+                if (a1 > a0) strips[w].push_back({i, side, seen, in, std::min(std::max(in, out), reach), reach, a0, a1});
             };
-            if (o.firmLeft) add(Side::Left, su, o.z0 + mz, o.z1 - mz);
-            if (o.firmRight) add(Side::Right, su, o.z0 + mz, o.z1 - mz);
-            if (o.firmBottom && o.kind != OpeningKind::Door) add(Side::Bottom, sz, o.u0 + mu, o.u1 - mu);
-            if (o.firmTop) add(Side::Top, sz, o.u0 + mu, o.u1 - mu);
+            const double seenSu = std::min(cellSearch, 0.25 * (o.seenU1 - o.seenU0));
+            const double seenSz = std::min(cellSearch, 0.25 * (o.seenZ1 - o.seenZ0));
+            add(Side::Left, o.firmLeft, o.u0, o.firmLeft ? o.u0 : o.seenU0, o.firmLeft ? su : seenSu, o.seenZ0 + mz, o.seenZ1 - mz);
+            add(Side::Right, o.firmRight, o.u1, o.firmRight ? o.u1 : o.seenU1, o.firmRight ? su : seenSu, o.seenZ0 + mz, o.seenZ1 - mz);
+            if (o.kind != OpeningKind::Door)
+                add(Side::Bottom, o.firmBottom, o.z0, o.firmBottom ? o.z0 : o.seenZ0, o.firmBottom ? sz : seenSz, o.seenU0 + mu, o.seenU1 - mu);
+            add(Side::Top, o.firmTop, o.z1, o.firmTop ? o.z1 : o.seenZ1, o.firmTop ? sz : seenSz, o.seenU0 + mu, o.seenU1 - mu);
         }
     }
     // Where a return lies across the strip, if it is in the strip's middle along the edge.
     auto across = [&](const Strip& st, double u, double v, float& s) {
-        const Opening& o = out.openings[st.opening];
         const bool vertical = st.side == Side::Left || st.side == Side::Right;
         const double along = vertical ? v : u;
         if (along < st.a0 || along > st.a1) return false;
-        const double x = st.side == Side::Left ? u - o.u0 : st.side == Side::Right ? o.u1 - u
-                       : st.side == Side::Bottom ? v - o.z0 : o.z1 - v;
+        const double x = st.side == Side::Left ? u - st.edge : st.side == Side::Right ? st.edge - u
+                       : st.side == Side::Bottom ? v - st.edge : st.edge - v;
         if (x < -st.reach || x > st.in) return false;
         s = float(x);
         return true;
@@ -151,10 +158,10 @@ Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p,
             // At a firm edge the wall is seen up to the edge, so the seen extent is the edge.
             Opening& o = out.openings[st.opening];
             switch (st.side) {
-            case Side::Left: o.u0 += s; o.seenU0 = o.u0; break;
-            case Side::Right: o.u1 -= s; o.seenU1 = o.u1; break;
-            case Side::Bottom: o.z0 += s; o.seenZ0 = o.z0; break;
-            case Side::Top: o.z1 -= s; o.seenZ1 = o.z1; break;
+            case Side::Left: o.u0 = o.seenU0 = st.edge + s; o.firmLeft = true; break;
+            case Side::Right: o.u1 = o.seenU1 = st.edge - s; o.firmRight = true; break;
+            case Side::Bottom: o.z0 = o.seenZ0 = st.edge + s; o.firmBottom = true; break;
+            case Side::Top: o.z1 = o.seenZ1 = st.edge - s; o.firmTop = true; break;
             }
         }
     }

@@ -93,15 +93,37 @@ TEST(OpeningEdges, EdgesWithASeenRevealMoveOntoIt) {
     EXPECT_NEAR(o.centre.z(), 0.5 * (o.z0 + o.z1), 1e-9);
 }
 
-TEST(OpeningEdges, SoftEdgesAreLeftAlone) {
+// A soft edge is a bound: the box grew over cells nothing saw. Where its reveal was seen all the
+// same (a scanner looked through the opening at the jamb while the wall beside it was hidden),
+// the edge is measured there and becomes firm; rect 34 with two scans had a closed door 7 cm too
+// wide that way.
+TEST(OpeningEdges, ASoftEdgeWhoseRevealWasSeenIsMeasured) {
     RevealWall w;
     w.face();
     w.leftReveal();
     w.sillAndHead();
-    w.result.openings[0].firmLeft = false; // behind a curtain: a bound, not a measurement
-    const double u0 = w.result.openings[0].u0;
+    Opening& o0 = w.result.openings[0];
+    o0.firmLeft = false;
+    o0.u0 = kU0 - 0.07; // the growth's bound; seenU0 stays where the seen cells end
+    const Opening& o = w.refine();
+    EXPECT_NEAR(o.u0, kU0, 0.002);
+    EXPECT_TRUE(o.firmLeft);
+    EXPECT_DOUBLE_EQ(o.seenU0, o.u0);
+}
+
+// Behind a curtain there is no reveal to find: the soft edge keeps its bound and stays soft.
+TEST(OpeningEdges, ASoftEdgeWithNoRevealIsLeftAlone) {
+    RevealWall w;
+    w.face();
+    w.sillAndHead();
+    Opening& o0 = w.result.openings[0];
+    o0.firmLeft = false;
+    o0.u0 = kU0 - 0.07;
+    const double u0 = o0.u0, seen = o0.seenU0;
     const Opening& o = w.refine();
     EXPECT_DOUBLE_EQ(o.u0, u0);
+    EXPECT_DOUBLE_EQ(o.seenU0, seen);
+    EXPECT_FALSE(o.firmLeft);
     EXPECT_NEAR(o.z0, kZ0, 0.002);
 }
 
