@@ -19,9 +19,9 @@ namespace {
 constexpr int kHeightBins = 20;
 constexpr double kMinHeightCoverage = 0.7;
 constexpr double kWallClearM = 0.04;      // returns this close to a wall's plane are the wall's
-constexpr double kMaxSideRatio = 1.25;    // a square column's two sides agree within this
 constexpr double kMinPartialSide = 0.3;   // of the full one, the least of a second face seen at a graze
-constexpr double kMaxCircleRmsShare = 0.15; // a cylinder's returns lie within this share of its radius
+constexpr double kMaxCircleRmsShare = 0.05; // a cylinder's returns lie within this share of its radius
+constexpr double kMergeGapM = 0.4;        // islands this close, together no bigger than a column, are one
 
 struct Rect { Eigen::Vector2d centre; double w = 0, h = 0, angleDeg = 0; };
 
@@ -57,6 +57,28 @@ Rect boundsAt(const std::vector<Eigen::Vector2d>& pts, double angleDeg, std::vec
     const auto [x0, x1] = range(x);
     const auto [y0, y1] = range(y);
     return {0.5 * (x0 + x1) * ex + 0.5 * (y0 + y1) * ey, x1 - x0, y1 - y0, angleDeg};
+}
+
+struct Face { double at = 0; std::size_t n = 0; };
+struct FacePair { Face lo, hi; };
+
+// The two faces of the points across `dir`: the median of the returns within 1.5 cm of each end,
+// and how many there are. The two outermost returns at each end are left out (strays).
+FacePair facesAlong(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& dir) {
+    constexpr double kBand = 0.015;
+    std::vector<double> v;
+    v.reserve(pts.size());
+    for (const auto& q : pts) v.push_back(dir.dot(q));
+    std::sort(v.begin(), v.end());
+    const std::size_t k = std::min<std::size_t>(2, v.size() / 100);
+    FacePair f;
+    std::size_t i = k;
+    while (i < v.size() && v[i] <= v[k] + kBand) ++i;
+    f.lo = {v[(k + i) / 2], i - k};
+    std::size_t j = v.size() - 1 - k;
+    while (j > 0 && v[j] >= v[v.size() - 1 - k] - kBand) --j;
+    f.hi = {v[(j + 1 + v.size() - 1 - k) / 2], v.size() - 1 - k - j};
+    return f;
 }
 
 // The rectangle whose outline the points lie on best, over every orientation (0.5 degree steps,
@@ -100,11 +122,19 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
         for (const auto& q : isl.outline) b.extend(q);
         boxes.push_back(b);
     }
+    // Two scanners on opposite sides of a column see two opposite faces, and its grazed sides
+    // not at all: two thin islands with the column's unseen inside between them.
+    auto oneColumn = [&](const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2d& b) {
+        if (!a.intersection(b).isEmpty()) return true;
+        const Eigen::AlignedBox2d both = a.merged(b);
+        const Eigen::Vector2d gap = (both.sizes() - a.sizes() - b.sizes()).cwiseMax(0.0);
+        return gap.maxCoeff() < kMergeGapM && both.sizes().maxCoeff() <= p.columnMaxSizeM;
+    };
     for (bool merged = true; merged;) {
         merged = false;
         for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
             for (std::size_t j = i + 1; j < boxes.size() && !merged; ++j)
-                if (!boxes[i].intersection(boxes[j]).isEmpty()) {
+                if (oneColumn(boxes[i], boxes[j])) {
                     boxes[i].extend(boxes[j]);
                     boxes.erase(boxes.begin() + std::ptrdiff_t(j));
                     merged = true;
@@ -151,30 +181,22 @@ Status detectColumns(const Cloud& c, const std::vector<TopViewIsland>& islands, 
             col.rmsM = circleRms;
         } else {
             col.kind = ColumnKind::Square;
-            col.centre = rr.centre;
-            col.sizeM = 0.5 * (rr.w + rr.h);
             col.yawDeg = rr.angleDeg;
             col.rmsM = rectRms;
-            const double longSide = std::max(rr.w, rr.h), shortSide = std::min(rr.w, rr.h);
-            if (longSide > kMaxSideRatio * shortSide) {
-                // Every scanner on one side: one face seen whole, the next only along part of its
-                // width, at a graze. The column is the square on the whole face, and the points
-                // say which of the rectangle's two long sides that face is. A thinner rectangle
-                // (a curtain's pleats) is no column.
-                if (shortSide < kMinPartialSide * longSide) continue;
-                const double a = rr.angleDeg * M_PI / 180.0;
-                Eigen::Vector2d across(std::cos(a), std::sin(a)); // normal to the long sides
-                if (rr.w > rr.h) across = Eigen::Vector2d(-std::sin(a), std::cos(a));
-                std::size_t plus = 0, minus = 0;
-                for (const auto& q : pts) {
-                    const double x = across.dot(q - rr.centre);
-                    plus += std::abs(x - 0.5 * shortSide) < 0.01;
-                    minus += std::abs(x + 0.5 * shortSide) < 0.01;
-                }
-                const double face = plus > minus ? 0.5 * shortSide : -0.5 * shortSide;
-                col.centre = rr.centre + across * (face - std::copysign(0.5 * longSide, face));
-                col.sizeM = longSide;
-            }
+            // Each face of the square at the median of the returns within 1.5 cm of that end of
+            // the points (range noise puts the extremes a centimetre out). Every scanner may stand
+            // on one side: one face seen whole, the next only along part of its width, at a graze.
+            // The column is the square on the whole face, placed from the better-seen face on
+            // each axis (a column seen all round has two equal sides, and nothing moves). A
+            // thinner rectangle (a curtain's pleats) is no column.
+            const double a = rr.angleDeg * M_PI / 180.0;
+            const Eigen::Vector2d ex(std::cos(a), std::sin(a)), ey(-std::sin(a), std::cos(a));
+            const FacePair fx = facesAlong(pts, ex), fy = facesAlong(pts, ey);
+            const double side = std::max(fx.hi.at - fx.lo.at, fy.hi.at - fy.lo.at);
+            if (std::min(fx.hi.at - fx.lo.at, fy.hi.at - fy.lo.at) < kMinPartialSide * side) continue;
+            auto centreOn = [&](const FacePair& f) { return f.lo.n >= f.hi.n ? f.lo.at + 0.5 * side : f.hi.at - 0.5 * side; };
+            col.centre = ex * centreOn(fx) + ey * centreOn(fy);
+            col.sizeM = side;
         }
         if (col.sizeM < p.columnMinSizeM || col.sizeM > p.columnMaxSizeM) continue;
         col.id = "C" + std::to_string(out.columns.size() + 1);
