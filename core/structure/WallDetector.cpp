@@ -217,8 +217,9 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     const std::vector<Eigen::Vector3d>& scanners = merged.scanners;
     // The top view is tried at the configured cell first. A sparse or partial scan (few returns
     // per wall pixel in the band, gaps where nothing was seen) leaves the region around the
-    // scanners open; then coarser cells, single returns and a wider closing bridge the gaps, and
-    // last a deeper band. The band stays above furniture: a deeper one would close the region on
+    // scanners open; then coarser cells, single returns and a wider closing bridge the gaps (up
+    // to 1.2 m: the band runs above every door and window, so only a shadow breaks it, such as a
+    // column's on the far wall from two scanners on one side of it), and last a deeper band. The band stays above furniture: a deeper one would close the region on
     // the clutter around the scanners instead of on the walls.
     struct Attempt { double cell, bandM; int minCount, closePx; };
     const double cell0 = p.topViewCellM, band0 = p.wallBandBelowCeilingM;
@@ -226,6 +227,7 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
                                 {2 * cell0, band0, 1, 5},
                                 {4 * cell0, band0, 1, 5},
                                 {4 * cell0, band0, 1, 9},
+                                {4 * cell0, band0, 1, 15},
                                 {4 * cell0, std::max(band0, 0.4), 1, 9}};
     // Image bounds: no further than 30 m from a scanner (stray far returns).
     Eigen::AlignedBox2d box;

@@ -71,5 +71,28 @@ TEST(StructureWalls, TheWallUnderABulkheadKeepsItsOpeningsAndGetsNoFalseOne) {
     }
 }
 
+// Two scanners on the same side of a column (rect seed 38 with two scans) both lose the same 0.6 m
+// of the far wall in its shadow, band and all: no closing up to 64 cm bridged it, the cleared
+// space of the fallback gave two parallel neighbouring sides, and detection failed. The band's
+// last closing (1.2 m) bridges it: nothing but a shadow or a scan gap breaks the band, which runs
+// above every door and window. The door in that shadow no scanner saw; it stays unfound.
+TEST(StructureWalls, AWallInTheShadowOfAColumnFromBothScannersIsStillFound) {
+    sim::SceneOptions o;
+    o.seed = 38;
+    o.layout = sim::RoomLayout::Rectangular;
+    o.scannerCount = 2;
+    auto scene = sim::makeScene(o);
+    ASSERT_TRUE(scene) << scene.error().describe();
+    const auto scans = testing::scansAtTruePoses(*scene);
+    const StructureResult r = testing::detectedWithDefaults(scans);
+    ASSERT_EQ(r.walls.size(), scene->walls.size());
+    for (const auto& tw : scene->walls) {
+        const Wall* w = testing::matchWall(r, tw);
+        ASSERT_NE(w, nullptr) << tw.id;
+        EXPECT_LT((w->start - tw.start).norm(), 0.03) << tw.id;
+        EXPECT_LT((w->end - tw.end).norm(), 0.03) << tw.id;
+    }
+}
+
 } // namespace
 } // namespace scantag::structure
