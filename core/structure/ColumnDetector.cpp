@@ -4,7 +4,8 @@
 // beside an island are not its own (a curtain hung close under the ceiling is an island a few
 // centimetres off its wall, and the wall fills its height). The cross-section is fitted twice, as
 // a circle (algebraic least squares) and as a square, and the better fit decides the kind; a
-// "square" whose sides differ, or a circle the points do not follow, is no column.
+// "square" thinner than a grazed second face leaves it, or a circle the points do not follow, is
+// no column.
 #include "core/structure/Stages.h"
 
 #include <Eigen/Dense>
