@@ -81,7 +81,7 @@ double revealOffset(const std::vector<float>& pts, double inM, double outM, doub
 Status refineOpeningEdges(std::span<const Scan> scans, const StructureParams& p, StructureResult& out, const TaskContext& ctx) {
     if (out.openings.empty()) return {};
     const std::vector<WallFrame> frames = wallFrames(out);
-    // Each firm edge's search strip: across it, the reveal is looked for from `out` onto the wall
+    // Each edge's search strip: across it, the reveal is looked for from `out` onto the wall
     // to `in` into the opening, and the wall side's level read on to `reach`; along it, the
     // opening's middle (its corners are where two reveals and their shadows meet). A strip
     // reaches no further into its opening than a quarter of it, so an edge cannot find the

@@ -219,8 +219,9 @@ Status detectWalls(const MergedCloud& merged, const StructureParams& p, Structur
     // per wall pixel in the band, gaps where nothing was seen) leaves the region around the
     // scanners open; then coarser cells, single returns and a wider closing bridge the gaps (up
     // to 1.2 m: the band runs above every door and window, so only a shadow breaks it, such as a
-    // column's on the far wall from two scanners on one side of it), and last a deeper band. The band stays above furniture: a deeper one would close the region on
-    // the clutter around the scanners instead of on the walls.
+    // column's on the far wall from two scanners on one side of it), and last a deeper band. The
+    // band stays above furniture: a deeper one would close the region on the clutter around the
+    // scanners instead of on the walls.
     struct Attempt { double cell, bandM; int minCount, closePx; };
     const double cell0 = p.topViewCellM, band0 = p.wallBandBelowCeilingM;
     const Attempt attempts[] = {{cell0, band0, 3, 3},

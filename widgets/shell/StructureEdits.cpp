@@ -159,6 +159,23 @@ Status mergeWalls(model::StructureSection& s, const std::string& ida, const std:
     return {};
 }
 
+// Cuts skirting or crown run g around [lo, hi], which lies inside it: g keeps the part before lo
+// as M.1 and the part after hi comes back as M.2, both untagged (the tag described the whole run).
+Molding cutRun(Molding& g, double lo, double hi) {
+    Molding rest = g;
+    rest.id = g.id + ".2";
+    rest.u0 = hi;
+    rest.tag.clear();
+    rest.lengthM = rest.u1 - rest.u0;
+    rest.hiddenM = std::min(g.hiddenM, rest.lengthM);
+    g.id += ".1";
+    g.tag.clear();
+    g.u1 = lo;
+    g.lengthM = g.u1 - g.u0;
+    g.hiddenM = std::min(g.hiddenM, g.lengthM);
+    return rest;
+}
+
 Status splitWall(model::StructureSection& s, const std::string& id, double atM) {
     Wall* w = wallOf(s, id);
     if (!w) return bad("no wall " + id);
@@ -205,20 +222,11 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
         if (g.kind == MoldingKind::Architrave) {
             if (const Opening* o = findOpening(s, g.opening)) toSecond = o->wall == second.id;
         } else if (g.u0 < atM && g.u1 > atM) {
-            Molding rest = g;
-            rest.id = g.id + ".2";
+            Molding rest = cutRun(g, atM, atM);
             rest.wall = second.id;
-            rest.u0 = 0;
-            rest.u1 = g.u1 - atM;
-            rest.lengthM = rest.u1;
-            rest.tag.clear();
-            rest.hiddenM = std::min(g.hiddenM, rest.lengthM);
+            rest.u0 -= atM;
+            rest.u1 -= atM;
             pieces.push_back(rest);
-            g.id += ".1";
-            g.u1 = atM;
-            g.lengthM = atM - g.u0;
-            g.tag.clear();
-            g.hiddenM = std::min(g.hiddenM, g.lengthM);
             toSecond = false;
         }
         g.wall = toSecond ? second.id : first.id;
@@ -233,25 +241,18 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
 }
 
 // A skirting cannot run through a door or its frame: the parts of the wall's skirting runs inside
-// [lo, hi] go. A run across the whole span becomes two, untagged, as a split does (the tag
-// described the whole run); a trimmed run keeps its tag, being the same run, only shorter.
+// [lo, hi] go. A run across the whole span is cut in two, as a split does; a trimmed run keeps
+// its tag, being the same run, only shorter.
 void clearSkirtingFrom(model::StructureSection& s, const std::string& wall, double lo, double hi) {
     std::vector<Molding> pieces;
     std::erase_if(s.moldings, [&](Molding& g) {
         if (g.wall != wall || g.kind != MoldingKind::Skirting || g.u1 <= lo || g.u0 >= hi) return false;
         if (g.u0 >= lo && g.u1 <= hi) return true;
         if (g.u0 < lo && g.u1 > hi) {
-            Molding rest = g;
-            rest.id = g.id + ".2";
-            rest.u0 = hi;
-            rest.tag.clear();
-            rest.lengthM = rest.u1 - rest.u0;
-            rest.hiddenM = std::min(g.hiddenM, rest.lengthM);
-            pieces.push_back(rest);
-            g.id += ".1";
-            g.tag.clear();
-            g.u1 = lo;
-        } else if (g.u0 < lo) {
+            pieces.push_back(cutRun(g, lo, hi));
+            return false;
+        }
+        if (g.u0 < lo) {
             g.u1 = lo;
         } else {
             g.u0 = hi;
