@@ -28,7 +28,9 @@ include(cmake/ScanTagDeps.cmake)
 
 enable_testing()
 if(SCANTAG_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # fuzzer-no-link instruments every file we compile (core as well as the harnesses) for coverage,
+  # so libFuzzer sees the parsers' branches; only the harnesses link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)

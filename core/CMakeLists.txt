@@ -151,8 +151,8 @@ set(core_project_sources
 )
 
 # --- structure (h-struct): floor, ceiling, walls, occupancy labels, openings, columns, tags ---
-# OpenCV stays private to these .cpp files; the fuzz build (no OpenCV lookup) keeps only the
-# OpenCV-free types and model.json section.
+# OpenCV stays private to these .cpp files. The fuzz build compiles them too: fuzz_detect runs
+# detection on degenerate clouds.
 set(core_structure_sources
   structure/StructureTypes.cpp
   structure/StructureParams.cpp
@@ -169,9 +169,6 @@ set(core_structure_sources
   structure/TopView.cpp
   model/StructureJson.cpp
 )
-if(SCANTAG_FUZZ)
-  set(core_structure_sources structure/StructureTypes.cpp model/StructureJson.cpp)
-endif()
 
 add_library(scantag_core STATIC
   ${core_base_sources} ${core_io_sources} ${core_sim_sources} ${core_view_sources} ${core_pipeline_sources} ${core_rfid_sources}
@@ -186,9 +183,6 @@ target_link_libraries(scantag_core
 # Registration's private dependencies; none of them appears in a public header.
 target_link_libraries(scantag_core PRIVATE Ceres::ceres nanoflann::nanoflann TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs)
 set_target_properties(scantag_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-if(NOT SCANTAG_FUZZ)
-  target_link_libraries(scantag_core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
-  # OpenCV 4.6's headers mix enum types, which C++20 deprecates; silence that in our OpenCV users only.
-  set_source_files_properties(structure/WallDetector.cpp structure/OpeningDetector.cpp structure/ColumnDetector.cpp
-    structure/StructureDetector.cpp PROPERTIES COMPILE_OPTIONS -Wno-deprecated-enum-enum-conversion)
-endif()
+# OpenCV 4.6's headers mix enum types, which C++20 deprecates; silence that in our OpenCV users only.
+set_source_files_properties(structure/WallDetector.cpp structure/OpeningDetector.cpp structure/ColumnDetector.cpp
+  structure/StructureDetector.cpp PROPERTIES COMPILE_OPTIONS -Wno-deprecated-enum-enum-conversion)

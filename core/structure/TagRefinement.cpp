@@ -255,7 +255,10 @@ void refineWithTags(std::span<const TagRecord> allTags, const StructureParams& p
     unmatched(openingTags, openingTagDone, "opening");
     unmatched(columnTags, columnTagDone, "column");
     // The opening count a wall tag states, against what was found on that wall.
-    for (const auto& [wallId, t] : tagOfWall) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda.
+    for (const auto& entry : tagOfWall) {
+        const auto& wallId = entry.first;
+        const auto* t = entry.second;
         if (!t->openings) continue;
         const int found = int(std::count_if(out.openings.begin(), out.openings.end(), [&](const Opening& o) { return o.wall == wallId; }));
         if (found != *t->openings)
