@@ -34,12 +34,15 @@ inline std::uint64_t mix(std::uint64_t k) {
     return k;
 }
 
-// ~0 for a point outside the keyable range (21 bits per axis) or not finite.
+// ~0 for a point outside the keyable range (21 bits per axis) or not finite. The range is checked
+// in float before the cast: a float beyond int64's range (a 1e30 m return) makes the cast undefined.
 inline std::uint64_t voxelKey(const Eigen::Vector3f& p, float inv) {
-    if (!p.allFinite()) return ~std::uint64_t(0);
-    const std::int64_t x = std::int64_t(std::floor(p.x() * inv)) + kKeyBias;
-    const std::int64_t y = std::int64_t(std::floor(p.y() * inv)) + kKeyBias;
-    const std::int64_t z = std::int64_t(std::floor(p.z() * inv)) + kKeyBias;
+    constexpr float half = float(kKeyBias);
+    const Eigen::Vector3f c((p * inv).array().floor());
+    if (!(c.array().abs() <= half).all()) return ~std::uint64_t(0); // NaN fails the test too
+    const std::int64_t x = std::int64_t(c.x()) + kKeyBias;
+    const std::int64_t y = std::int64_t(c.y()) + kKeyBias;
+    const std::int64_t z = std::int64_t(c.z()) + kKeyBias;
     constexpr std::int64_t lim = std::int64_t(1) << 21;
     if (x < 0 || y < 0 || z < 0 || x >= lim || y >= lim || z >= lim) return ~std::uint64_t(0);
     return std::uint64_t(x) | (std::uint64_t(y) << 21) | (std::uint64_t(z) << 42);
