@@ -189,6 +189,30 @@ std::vector<LooResult> leaveOneOut(const std::vector<Observation>& obs, const st
             if (auto again = repose(kept); again.size() == poses.size()) poses = std::move(again);
         }
     }
+    // A bad pick within the consensus tolerance pulls the re-solves of its scan's other targets
+    // towards it, so a correct observation there can come out worst and be flagged first (a 1 cm
+    // pick made a good one read 16 mm). With every flag in, each flagged observation is tried again
+    // with only the other flags left out, and cleared if it then passes.
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        if (!res[i].flagged) continue;
+        active[i] = true;
+        const auto loo = looRound(obs, active, poses, o.maxFlagM);
+        std::vector<double> values;
+        for (const auto& v : loo)
+            if (v) values.push_back(*v);
+        bool passes = false;
+        if (loo[i] && !values.empty()) {
+            std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+            const double median = values[values.size() / 2], w = *loo[i];
+            passes = !(w > o.maxFlagM || (w > o.minFlagM && w > o.factor * median));
+        }
+        if (passes) {
+            res[i].flagged = false;
+            res[i].looM = loo[i];
+        } else {
+            active[i] = false;
+        }
+    }
     return res;
 }
 

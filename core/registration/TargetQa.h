@@ -13,6 +13,8 @@
 // again without the flagged observations after each flag, and scans it cannot place stop serving as
 // references (otherwise a correct observation of a target shared only with the thrown scan is
 // flagged in its place).
+// Once every flag is in, each flagged observation is tried again with only the other flags left
+// out and cleared if it then passes (a bad pick can make a correct one of its scan worst first).
 // Threshold: max(minFlagM, factor * median) or above maxFlagM regardless. Flags never exclude by
 // themselves; the caller decides. Reentrant.
 #include "core/params/ParameterSet.h"
