@@ -30,11 +30,24 @@ inline void writeBytes(const fs::path& p, const std::string& bytes) {
     ASSERT_TRUE(f.good()) << p;
 }
 
+// A file a test cannot open fails the test: the robustness loops over an empty seed would
+// otherwise pass having checked nothing.
 inline std::string readBytes(const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
+    if (!f) {
+        ADD_FAILURE() << "cannot open " << p;
+        return {};
+    }
     std::ostringstream s;
     s << f.rdbuf();
     return s.str();
+}
+
+// A seed file for a truncation or mutation loop: present and not empty, or the test fails.
+inline std::string readSeed(const fs::path& p) {
+    std::string bytes = readBytes(p);
+    if (bytes.empty()) ADD_FAILURE() << "seed file missing or empty: " << p;
+    return bytes;
 }
 
 inline Eigen::Isometry3d makePose(double yawRad, double pitchRad, const Eigen::Vector3d& t) {

@@ -21,7 +21,7 @@ std::vector<Sample> samples() {
     std::vector<Sample> out;
     for (const char* rel : {"pdal/hextest.las", "pdal/gps-time-nan.las", "pdal/spec_3.las", "pdal/no-points.las",
                             "pdal/permutations/1.2_3.las", "pdal/permutations/1.0_0.las", "laspy/unregistered_extra_bytes.las"})
-        out.push_back({fs::path(rel).filename().string(), readBytes(sharedData(std::string("las/") + rel))});
+        out.push_back({fs::path(rel).filename().string(), readSeed(sharedData(std::string("las/") + rel))});
     LasSpec s14;
     s14.minor = 4;
     s14.format = 8;

@@ -34,14 +34,14 @@ std::vector<Seed> pcdSeeds() {
     std::vector<Seed> s;
     for (const char* f : {"clouds/pcl-office-kinect/office1_keypoints.pcd", "clouds/pdal-edgecases/utm17_comma.pcd",
                           "clouds/pdal-edgecases/autzen-utm.pcd", "clouds/open3d-fragments/cloud_bin_1.pcd"})
-        s.push_back({fs::path(f).filename().string(), readBytes(sharedData(f))});
+        s.push_back({fs::path(f).filename().string(), readSeed(sharedData(f))});
     // A small binary_compressed file with real back-references: the head of a PCL room scan would
     // be large, so cut one of our own with COUNT>1 and mixed types, plus a real compressed file.
     const std::vector<SynthField> fields{{"x", 'F', 4, 1}, {"y", 'F', 8, 1}, {"z", 'I', 2, 1}, {"hist", 'U', 1, 5}, {"rgb", 'F', 4, 1}};
     std::vector<std::vector<double>> v;
     for (int i = 0; i < 40; ++i) v.push_back({double(i), -double(i), double(i % 7), 1, 2, 3, 4, 5, 1e-39});
     s.push_back({"synthetic_compressed.pcd", pcdCompressed(fields, v, 8, 5)});
-    s.push_back({"room_scan1.pcd", readBytes(sharedData("clouds/pcl-room-scans/room_scan1.pcd"))});
+    s.push_back({"room_scan1.pcd", readSeed(sharedData("clouds/pcl-room-scans/room_scan1.pcd"))});
     return s;
 }
 
@@ -49,7 +49,7 @@ std::vector<Seed> asciiSeeds() {
     std::vector<Seed> s;
     for (const char* f : {"clouds/pdal-edgecases/crlf_test.txt", "clouds/pdal-edgecases/autzen.pts", "clouds/pdal-edgecases/quoted.txt",
                           "clouds/pdal-edgecases/largescan.txt", "clouds/pdal-edgecases/bunny_8.pts"})
-        s.push_back({fs::path(f).filename().string(), readBytes(sharedData(f))});
+        s.push_back({fs::path(f).filename().string(), readSeed(sharedData(f))});
     s.push_back({"named.csv", "//X;Y;Z;R;G;B;Nx;Ny;Nz\n1;2;3;4;5;6;0;0;1\n7;8;9;10;11;12;1;0;0\n"});
     return s;
 }
@@ -112,7 +112,7 @@ TEST(AsciiRobustness, EveryTruncation) { truncations(asciiSeeds(), &ascii, "ASCI
 TEST(AsciiRobustness, ByteFlips) { flips(asciiSeeds(), &ascii, "ASCII point reader: ", 1500); }
 
 TEST(PcdRobustness, CompressedTruncationIsReportedAtItsByte) {
-    const std::string full = readBytes(sharedData("clouds/pcl-room-scans/room_scan1.pcd"));
+    const std::string full = readSeed(sharedData("clouds/pcl-room-scans/room_scan1.pcd"));
     // PCL wrote ~3.9 kB of padding after the LZF block; cut into the block itself.
     auto r = io::parsePcdBytes(full.substr(0, full.size() - 5000), "room_scan1.pcd");
     ASSERT_FALSE(r.ok());
@@ -122,7 +122,7 @@ TEST(PcdRobustness, CompressedTruncationIsReportedAtItsByte) {
 }
 
 TEST(PcdRobustness, CorruptLzfIsReportedAtItsByte) {
-    std::string full = readBytes(sharedData("clouds/pcl-room-scans/room_scan1.pcd"));
+    std::string full = readSeed(sharedData("clouds/pcl-room-scans/room_scan1.pcd"));
     const std::size_t data = full.find("DATA binary_compressed\n") + 23;
     // The first control byte of the stream must be a literal run; a back-reference there reaches
     // before the start of the output.
