@@ -3,6 +3,7 @@
 // files' own documentation (shared/data/README.md); test_io_e57_oracle.cpp adds an independent decoder.
 #include "core/io/E57IO.h"
 #include "test_io_common.h"
+#include "test_io_e57_rotated.h"
 
 #include <gtest/gtest.h>
 
@@ -187,6 +188,28 @@ TEST(E57Read, PoseFromXml) {
     const auto q = mustRead("cry-inc/tiny_pc_and_images.e57");
     ASSERT_EQ(q.scans.size(), 1u);
     EXPECT_TRUE(q.scans[0].worldFromScan.isApprox(Eigen::Isometry3d::Identity()));
+}
+
+// The rotation's direction: each of the real file's points must land at R * local + t for the
+// quaternion as written (E57 poses map the scan's frame into its parent's), not at R^-1 * local + t.
+TEST(E57Read, RotatedPoseTurnsPointsTheWayTheQuaternionSays) {
+    const fs::path rotated = rotatedPoseE57();
+    ASSERT_FALSE(rotated.empty());
+    auto r = readE57(rotated);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    ASSERT_EQ(r->scans.size(), 1u);
+    const Scan& s = r->scans[0];
+    ASSERT_EQ(s.cloud.size(), 4u);
+    EXPECT_TRUE(s.worldFromScan.translation().isApprox(Eigen::Vector3d(4, 5, 6)));
+    EXPECT_TRUE((s.worldFromScan.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
+    EXPECT_TRUE((s.worldFromScan.linear() * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ()));
+    int offAxis = 0;
+    for (std::size_t i = 0; i < s.cloud.size(); ++i) {
+        const Eigen::Vector3d local = s.cloud.pointD(i);
+        offAxis += (local - local.mean() * Eigen::Vector3d::Ones()).norm() > 0.1;
+        EXPECT_LT((s.worldFromScan * local - rotatedPoseWorld(local)).norm(), 1e-6) << i << ": local " << local.transpose();
+    }
+    EXPECT_GE(offAxis, 3); // the points tell the rotation from its inverse
 }
 
 TEST(E57Read, IntensityVariants) {

@@ -189,7 +189,12 @@ TEST(E57Synthetic, PoseQuaternionIsNormalised) {
     EXPECT_TRUE(p.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
     const Eigen::AngleAxisd aa(p.linear());
     EXPECT_NEAR(aa.angle(), 2 * std::atan2(1.0, 0.5), 1e-9);
-    EXPECT_NEAR(std::abs(aa.axis().x()), 1.0, 1e-9);
+    // Eigen gives the angle in [0, pi], so the axis's sign is the rotation's direction: +x, as the
+    // quaternion says. A reader applying the inverse would give -x here.
+    EXPECT_NEAR(aa.axis().x(), 1.0, 1e-9);
+    const double a = 2 * std::atan2(1.0, 0.5);
+    EXPECT_TRUE((p.linear() * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d(0, std::cos(a), std::sin(a)), 1e-9))
+        << (p.linear() * Eigen::Vector3d::UnitY()).transpose();
     EXPECT_NEAR((p.linear() * p.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
     const std::string zero = "<pose type=\"Structure\"><rotation type=\"Structure\"><w type=\"Float\"/></rotation></pose>";
     auto z = parse(syntheticFile(2, false, kN, zero));
@@ -316,7 +321,7 @@ const char* kSmallFiles[] = {"cry-inc/tiny_spherical.e57", "cry-inc/tinyCartesia
 
 TEST(E57Robustness, TruncatedAtManyLengths) {
     for (const char* f : kSmallFiles) {
-        const std::string bytes = readBytes(sharedData(std::string("e57/") + f));
+        const std::string bytes = readSeed(sharedData(std::string("e57/") + f));
         ASSERT_FALSE(bytes.empty()) << f;
         const std::string name = fs::path(f).filename().string();
         const std::size_t step = std::max<std::size_t>(1, bytes.size() / 400);
@@ -345,7 +350,7 @@ TEST(E57Robustness, SyntheticTruncatedWithRepairedHeader) {
 TEST(E57Robustness, DeterministicByteMutations) {
     std::mt19937 rng(20240557u);
     std::vector<std::string> corpus;
-    for (const char* f : kSmallFiles) corpus.push_back(readBytes(sharedData(std::string("e57/") + f)));
+    for (const char* f : kSmallFiles) corpus.push_back(readSeed(sharedData(std::string("e57/") + f)));
     corpus.push_back(syntheticFile(4, true));
     int mutations = 0, accepted = 0;
     for (int round = 0; round < 3000; ++round) {

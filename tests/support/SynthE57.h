@@ -138,4 +138,32 @@ inline std::string xmlRoot(const std::string& data3DChildren, const std::string&
            data3DChildren + "</data3D><images2D type=\"Vector\" allowHeterogeneousChildren=\"1\">" + images + "</images2D></e57Root>\n";
 }
 
+// A real file with its XML section edited: `edit(xml)` returns the new XML, which replaces the old
+// one at the same offset and ends the file (writers put the XML last; what follows it is unused
+// page space, e.g. pye57 leaves stale bytes there); the header's lengths and every page CRC are
+// rewritten. Returns "" when `physical` is no E57 file. Lets a test give a real scan a pose no
+// shared file has, e.g. a known rotation.
+template <typename EditFn>
+std::string withEditedXml(const std::string& physical, EditFn edit) {
+    if (physical.size() < 1024 || physical.size() % 1024 || physical.compare(0, 8, "ASTM-E57") != 0) return {};
+    std::string logical;
+    for (std::size_t p = 0; p < physical.size() / 1024; ++p) logical.append(physical, p * 1024, 1020);
+    std::uint64_t xmlPhysical = 0, xmlLength = 0;
+    std::memcpy(&xmlPhysical, logical.data() + 24, 8);
+    std::memcpy(&xmlLength, logical.data() + 32, 8);
+    const std::uint64_t xmlLogical = xmlPhysical / 1024 * 1020 + xmlPhysical % 1024;
+    if (xmlLogical + xmlLength > logical.size()) return {};
+    const std::string xml = edit(logical.substr(xmlLogical, xmlLength));
+    logical.resize(xmlLogical);
+    logical += xml;
+    const std::uint64_t pages = (logical.size() + 1019) / 1020, fileLength = pages * 1024, newLength = xml.size();
+    logical.resize(pages * 1020, '\0');
+    std::memcpy(logical.data() + 16, &fileLength, 8);
+    std::memcpy(logical.data() + 32, &newLength, 8);
+    std::string file;
+    for (std::uint64_t p = 0; p < pages; ++p) file.append(logical, p * 1020, 1020).append(4, '\0');
+    fixCrcs(file);
+    return file;
+}
+
 } // namespace scantag::testio::e57synth
