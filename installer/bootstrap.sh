@@ -12,7 +12,12 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev
   libceres-dev
+  python3-open3d # outside reader for the PCD/PTS/XYZ oracle test
 )
+# node and npm run the npm oracles (installer/oracles.sh). A node from elsewhere counts: NodeSource's
+# nodejs bundles npm and conflicts with Debian's npm package, so ask for the commands, not packages.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,11 @@
 // Cross-check against an independent decoder: web-e57 (the Rust "e57" crate as WebAssembly) run
 // by tests/core/oracles/e57_oracle.mjs. Runs when `node` and the package are present
 // (npm install --prefix <build>/oracles/e57 web-e57@1.2.0, or the environment variable
-// SCANTAG_E57_ORACLE_DIR naming such a prefix); skipped otherwise. The oracle writes world coordinates (pose applied) of all scans.
+// SCANTAG_E57_ORACLE_DIR naming such a prefix); skipped otherwise, failed under CI=true. The oracle writes world coordinates (pose applied) of all scans.
 #include "core/io/E57IO.h"
 #include "test_io_common.h"
+#include "tests/support/OracleRequired.h"
+#include "test_io_e57_rotated.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -46,14 +48,18 @@ nlohmann::json runOracle(const fs::path& file) {
 
 TEST(E57Oracle, CountsBoundsAndEndPointsAgreeWithWebE57) {
     std::string why;
-    if (!oracleAvailable(why)) GTEST_SKIP() << why;
+    if (!oracleAvailable(why)) SCANTAG_ORACLE_MISSING(why);
     const char* files[] = {"pye57/pumpAVisualReferenceImage.e57", "cry-inc/bunnyInt19.e57",  "cry-inc/bunnyFloat.e57",
                            "cry-inc/tinyCartesianFloatRgb.e57",   "cry-inc/tiny_spherical.e57", "pdal/A_B.e57",
                            "pdal/A_B_different_dims.e57",         "pye57/translationWithoutRotation.e57",
                            "libe57format-testdata/ColouredCubeFloat.e57"};
-    for (const char* rel : files) {
-        SCOPED_TRACE(rel);
-        const fs::path f = sharedData(std::string("e57/") + rel);
+    std::vector<fs::path> paths;
+    for (const char* rel : files) paths.push_back(sharedData(std::string("e57/") + rel));
+    // No shared file has a rotated scan pose; this real one with a rotation added shows web-e57
+    // and we turn the points the same way (test_io_e57_rotated.h).
+    paths.push_back(rotatedPoseE57());
+    for (const fs::path& f : paths) {
+        SCOPED_TRACE(f.string());
         const nlohmann::json o = runOracle(f);
         ASSERT_TRUE(o.is_object() && o.contains("count")) << o.dump();
         auto r = io::readE57(f);

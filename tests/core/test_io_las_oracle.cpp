@@ -1,9 +1,10 @@
 // The LAS reader against an outside implementation: tests/core/oracles/las_oracle.cjs decodes
 // every LAS file in shared/data/las with the npm package @loaders.gl/las and we compare point
 // count, bounds, first and last point, intensity and colour. Skipped when node or the package is
-// missing. The package is looked for in $SCANTAG_NODE_MODULES, then <build>/oracles/las: a folder
+// missing (failed under CI=true). The package is looked for in $SCANTAG_NODE_MODULES, then <build>/oracles/las: a folder
 // where `npm install @loaders.gl/las @loaders.gl/core` was run (never inside the source tree).
 #include "test_io_las_common.h"
+#include "tests/support/OracleRequired.h"
 
 #include <nlohmann/json.hpp>
 
@@ -44,7 +45,7 @@ std::string shellQuote(const std::string& s) {
 } // namespace
 
 TEST(LasOracle, AgreesWithLoadersGlOnEveryFileItReads) {
-    if (runCommand("node --version 2>/dev/null").exitCode != 0) GTEST_SKIP() << "node is not installed";
+    if (runCommand("node --version 2>/dev/null").exitCode != 0) SCANTAG_ORACLE_MISSING("node is not installed");
     const fs::path root = sharedData("las");
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(root))
@@ -56,7 +57,7 @@ TEST(LasOracle, AgreesWithLoadersGlOnEveryFileItReads) {
     std::string cmd = "SCANTAG_NODE_MODULES=" + shellQuote(roots) + " node " + shellQuote(SCANTAG_LAS_ORACLE_SCRIPT);
     for (const auto& f : files) cmd += " " + shellQuote(f.string());
     const CommandRun run = runCommand(cmd + " 2>/dev/null");
-    if (run.exitCode == 3) GTEST_SKIP() << "@loaders.gl/las not found in " << roots;
+    if (run.exitCode == 3) SCANTAG_ORACLE_MISSING("@loaders.gl/las not found in " << roots);
     ASSERT_EQ(run.exitCode, 0) << run.out;
 
     // We refuse bad_vlr_count.las (its third VLR overlaps the points); loaders.gl ignores VLRs.

@@ -1,6 +1,8 @@
 // Open3D as an outside oracle: same files, independent decoder. Compares counts, bounds and the
-// first/last points. Skipped when Debian's python3-open3d is not installed.
+// first/last points. Skipped when Debian's python3-open3d is not installed
+// (failed under CI=true).
 #include "test_io_common.h"
+#include "tests/support/OracleRequired.h"
 
 #include "core/io/AsciiIO.h"
 #include "core/io/PcdIO.h"
@@ -62,7 +64,7 @@ void compare(const Cloud& c, const Summary& s, const std::string& name) {
 }
 
 TEST(PcdAsciiOracle, Open3dAgreesOnPcdPtsXyz) {
-    if (!open3dAvailable()) GTEST_SKIP() << "python3-open3d not installed (apt-get install python3-open3d)";
+    if (!open3dAvailable()) SCANTAG_ORACLE_MISSING("python3-open3d not installed (installer/bootstrap.sh installs it)");
     std::vector<fs::path> pcds;
     for (const char* dir : {"pcl-room-scans", "pcl-office-kinect", "pcl-pairwise-kinect", "pcl-facade-openings", "open3d-fragments"})
         for (const auto& e : fs::directory_iterator(sharedData(std::string("clouds/") + dir)))

@@ -1,10 +1,11 @@
 // Our EPC decoder against an independent implementation: the npm package node-epc 0.1.1, run by
-// tests/core/oracles/node_epc_oracle.js. Skipped unless node and the package are present: set
-// SCANTAG_NODE_EPC_DIR to a folder holding node_modules/node-epc (e.g. after
+// tests/core/oracles/node_epc_oracle.js. Skipped (failed under CI=true) unless node and the package
+// are present: set SCANTAG_NODE_EPC_DIR to a folder holding node_modules/node-epc (e.g. after
 // `npm install --prefix /tmp/epc-oracle node-epc@0.1.1`), or install it into
 // <build>/oracles/node-epc the same way.
 #include "../app/RunProcess.h"
 #include "core/rfid/EpcDecoder.h"
+#include "tests/support/OracleRequired.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -97,7 +98,7 @@ std::string stripZeros(std::string s) {
 TEST(RfidEpcOracle, NodeEpcAgreesOnTdsVectorsAndAThousandRandomValidEpcs) {
     const std::string node = findOnPath("node");
     const std::string modules = oracleModules();
-    if (node.empty() || modules.empty()) GTEST_SKIP() << "node or node-epc not found (set SCANTAG_NODE_EPC_DIR)";
+    if (node.empty() || modules.empty()) SCANTAG_ORACLE_MISSING("node or node-epc not found (set SCANTAG_NODE_EPC_DIR)");
     setenv("NODE_PATH", modules.c_str(), 1);
 
     std::vector<std::string> epcs = {"3074257BF7194E4000001A85", "3066C4409047E140075BCD15", "311BA1B300CE0A6A83000000",
