@@ -16,7 +16,9 @@ function(scantag_add_test)
     SCANTAG_SHARED_DATA="${SCANTAG_SHARED_DATA}"
     SCANTAG_TEST_TMP="${SCANTAG_TEST_TMP}"
     SCANTAG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  # NO_PRETTY_VALUES: a parameterised test's CTest name is its name generator's, without the
+  # printed parameter appended (which, for a struct gtest cannot print, held its padding bytes).
+  gtest_discover_tests(${T_NAME} NO_PRETTY_VALUES PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(core)

@@ -30,8 +30,9 @@ TEST(Icp, ConvergesOnTheTruePoseFromAPerturbedStart) {
     const double rErr = deg(angleRad(res->worldFromSource, truth));
     std::cout << "ICP from 30 mm / 0.5 deg off: error " << tErr * 1000 << " mm / " << rErr * 1000 << " mdeg, fitness "
               << res->fitness << ", inlier RMSE " << res->inlierRmseM * 1000 << " mm, " << res->iterations << " iterations\n";
-    EXPECT_LT(tErr, 0.003);
-    EXPECT_LT(rErr, 0.03);
+    // Measured 0.30 mm / 5.1 mdeg here (bench_icp, 1 cm sample on a larger pair: 0.23 mm / 4.9 mdeg).
+    EXPECT_LT(tErr, 0.0008);
+    EXPECT_LT(rErr, 0.015);
     EXPECT_GT(res->fitness, 0.3);
     EXPECT_LT(res->fitness, 1.0);
     // Point-to-point distances between 2 cm voxel clouds are about the spacing; point-to-plane ones
@@ -85,10 +86,11 @@ TEST(Registration, EndToEndFromRoughClicksWithIcp) {
         std::cout << s.name << ": targets " << tT * 1000 << " mm / " << tR * 1000 << " mdeg (sigma "
                   << s.sigma.translationNormM() * 1000 << " mm / " << deg(s.sigma.rotationNormRad()) * 1000
                   << " mdeg); ICP " << iT * 1000 << " mm / " << iR * 1000 << " mdeg\n";
-        EXPECT_LT(tT, 0.005);
-        EXPECT_LT(tR, 0.05);
-        EXPECT_LT(iT, 0.005);
-        EXPECT_LT(iR, 0.05);
+        // Measured: targets <= 0.48 mm / 15.6 mdeg, ICP <= 0.39 mm / 9.8 mdeg.
+        EXPECT_LT(tT, 0.0015);
+        EXPECT_LT(tR, 0.04);
+        EXPECT_LT(iT, 0.0012);
+        EXPECT_LT(iR, 0.03);
         ASSERT_TRUE(s.icp.has_value()) << s.icpNote;
         EXPECT_GT(s.icp->fitness, 0.2);
         ASSERT_TRUE(s.sigma.known);

@@ -15,6 +15,13 @@ using sim::RoomLayout;
 // other checks measure.
 struct Case { RoomLayout layout; std::uint64_t seed; bool moldings = false; };
 
+// The case's name, for the test name and for gtest's printout of the parameter (without it gtest
+// prints the struct's bytes, padding included, and CTest names changed from build to build).
+std::string nameOf(const Case& c) {
+    return std::string(sim::toString(c.layout)) + "_seed" + std::to_string(c.seed) + (c.moldings ? "_moldings" : "");
+}
+void PrintTo(const Case& c, std::ostream* os) { *os << nameOf(c); }
+
 class StructureOnRoom : public ::testing::TestWithParam<Case> {
 protected:
     static const sim::SceneSpec& truthOf(const Case& c) { return room(c.layout, c.seed, 0.2, c.moldings).scene; }
@@ -22,11 +29,14 @@ protected:
 
 const StructureResult& detected(const Case& c, bool withTags) { return testing::detected(c.layout, c.seed, c.moldings, withTags); }
 
-TEST_P(StructureOnRoom, FloorAndCeilingWithinOneCentimetre) {
+// Tolerances below are about 2-3x what these rooms measure (figure in brackets: the worst over the
+// twelve cases, docs/benchmarks.md "Test tolerances") and what the 150-room sweep measures, so a
+// regression of a few times fails rather than one of ten.
+TEST_P(StructureOnRoom, FloorAndCeilingWithinMillimetres) {
     const auto& truth = truthOf(GetParam());
     const auto& r = detected(GetParam(), false);
-    EXPECT_NEAR(r.floor.z, truth.floorZ, 0.01);
-    EXPECT_NEAR(r.ceiling.z, truth.ceilingZ, 0.01);
+    EXPECT_NEAR(r.floor.z, truth.floorZ, 0.0003);     // [0.12 mm; sweep 0.1 mm]
+    EXPECT_NEAR(r.ceiling.z, truth.ceilingZ, 0.004);  // [1.42 mm; sweep <= 1.6 mm, benches <= 2.0 mm]
     EXPECT_GT(r.floor.normal.z(), std::cos(0.5 * M_PI / 180));
 }
 
@@ -40,11 +50,11 @@ TEST_P(StructureOnRoom, EveryWallFoundNoFalseWall) {
         EXPECT_LT(testing::angleDeg(w->plane.head<2>(), tw.plane.head<2>()), 0.5) << tw.id;
         // Plane offset: the true wall's ends against the fitted plane.
         for (const Eigen::Vector2d& e : {tw.start, tw.end})
-            EXPECT_LT(std::abs(w->plane.head<2>().dot(e) + w->plane.w()), 0.01) << tw.id;
+            EXPECT_LT(std::abs(w->plane.head<2>().dot(e) + w->plane.w()), 0.005) << tw.id; // [2.03 mm; sweep <= 1.9 mm]
         // Endpoints (corners, including the non-orthogonal ones).
-        EXPECT_LT((w->start - tw.start).norm(), 0.03) << tw.id;
-        EXPECT_LT((w->end - tw.end).norm(), 0.03) << tw.id;
-        EXPECT_LT(w->rmsM, 0.006) << tw.id;
+        EXPECT_LT((w->start - tw.start).norm(), 0.006) << tw.id; // [2.13 mm; sweep <= 2.8 mm]
+        EXPECT_LT((w->end - tw.end).norm(), 0.006) << tw.id;
+        EXPECT_LT(w->rmsM, 0.006) << tw.id; // [3.71 mm: 3 mm range noise plus moldings]
     }
 }
 
@@ -105,10 +115,11 @@ TEST_P(StructureOnRoom, TagsSnapOpeningsToTheirSizeAndGiveEpcs) {
         ASSERT_NE(o, nullptr) << to.id;
         EXPECT_EQ(o->tag, to.tag) << to.id;
         EXPECT_EQ(o->kind, testing::kindOf(to.type)) << to.id;
-        EXPECT_NEAR(o->widthM(), to.widthM, 0.01) << to.id;
-        EXPECT_NEAR(o->heightM(), to.heightM, 0.01) << to.id;
-        EXPECT_NEAR(o->z0, to.sillM, 0.01) << to.id;
-        EXPECT_LT((o->centre - to.centre).norm(), 0.02) << to.id;
+        // The size is the tag's, which tags.csv rounds to the millimetre.
+        EXPECT_NEAR(o->widthM(), to.widthM, 0.0015) << to.id;  // [0.50 mm; benches 0.5 mm]
+        EXPECT_NEAR(o->heightM(), to.heightM, 0.0015) << to.id;
+        EXPECT_NEAR(o->z0, to.sillM, 0.006) << to.id;                // [2.79 mm]
+        EXPECT_LT((o->centre - to.centre).norm(), 0.015) << to.id;  // [6.08 mm]
     }
     for (const auto& tw : truth.walls) {
         const Wall* w = testing::matchWall(r, tw);
@@ -171,10 +182,7 @@ INSTANTIATE_TEST_SUITE_P(Rooms, StructureOnRoom,
                                            Case{RoomLayout::LShaped, 29, true},
                                            Case{RoomLayout::Rectangular, 1, true}, Case{RoomLayout::LShaped, 2, true},
                                            Case{RoomLayout::Skewed, 3, true}),
-                         [](const auto& info) {
-                             return std::string(sim::toString(info.param.layout)) + "_seed" + std::to_string(info.param.seed) +
-                                    (info.param.moldings ? "_moldings" : "");
-                         });
+                         [](const auto& info) { return nameOf(info.param); });
 
 TEST(Structure, CancelBeforeStartAndMidway) {
     const auto& r = room(RoomLayout::Rectangular, 1);

@@ -17,6 +17,11 @@ using testing::room;
 
 struct Case { RoomLayout layout; std::uint64_t seed; };
 
+// The case's name, for the test name and for gtest's printout of the parameter (without it gtest
+// prints the struct's bytes, padding included, and CTest names changed from build to build).
+std::string nameOf(const Case& c) { return std::string(sim::toString(c.layout)) + "_seed" + std::to_string(c.seed); }
+void PrintTo(const Case& c, std::ostream* os) { *os << nameOf(c); }
+
 class MoldingsOnRoom : public ::testing::TestWithParam<Case> {
 protected:
     const sim::SceneSpec& truth() const { return room(GetParam().layout, GetParam().seed, 0.2, true).scene; }
@@ -108,9 +113,7 @@ TEST_P(MoldingsOnRoom, TagsGiveEpcProfileAndDepth) {
 INSTANTIATE_TEST_SUITE_P(Rooms, MoldingsOnRoom,
                          ::testing::Values(Case{RoomLayout::Rectangular, 1}, Case{RoomLayout::LShaped, 2},
                                            Case{RoomLayout::Skewed, 3}),
-                         [](const auto& info) {
-                             return std::string(sim::toString(info.param.layout)) + "_seed" + std::to_string(info.param.seed);
-                         });
+                         [](const auto& info) { return nameOf(info.param); });
 
 // One 4 m wall (y = 0, room towards +y) sampled every 5 mm without noise, with a 10 cm skirting
 // 15 mm proud along its whole length, seen from a scanner 2 m in front of it; a few non-finite
