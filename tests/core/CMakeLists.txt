@@ -64,7 +64,7 @@ target_compile_definitions(test_core_rfid_import PRIVATE SCANTAG_SOURCE_DIR="${P
 # --- registration (h-reg): snapping, proposals, network adjustment, QA, ICP on simulated rooms ---
 scantag_add_test(NAME test_core_registration LABEL core
   SOURCES test_registration_targets.cpp test_registration_network.cpp test_registration_icp.cpp
-    test_registration_checker.cpp
+    test_registration_checker.cpp test_registration_qa_thresholds.cpp test_registration_real.cpp
   LIBS scantag::core)
 # --- project (h-project): the .stproj file; the crash test runs project_crash_child ---
 scantag_add_test(NAME test_core_project LABEL core
@@ -76,5 +76,5 @@ add_dependencies(test_core_project project_crash_child)
 
 # --- structure (h-struct): detection on simulated rooms, voxel grid, model.json section ---
 scantag_add_test(NAME test_core_structure LABEL core
-  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp test_structure_columns.cpp test_structure_real.cpp test_structure_moldings.cpp test_structure_walls.cpp test_structure_opening_edges.cpp
+  SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp test_structure_columns.cpp test_structure_real.cpp test_structure_moldings.cpp test_structure_walls.cpp test_structure_opening_edges.cpp test_structure_tags.cpp
   LIBS scantag::core)

@@ -12,28 +12,6 @@ using namespace scantag::registration::testing;
 
 namespace {
 
-sim::SceneSpec sceneWith(std::uint64_t seed, int scanners, int targets) {
-    sim::SceneOptions o;
-    o.seed = seed;
-    o.scannerCount = scanners;
-    o.targetCount = targets;
-    auto s = sim::makeScene(o);
-    if (!s) throw std::runtime_error(s.error().describe());
-    return std::move(s).value();
-}
-
-// Every visible target in every scan, true local centre plus Gaussian noise sigmaM per axis.
-std::vector<Observation> noisyObservations(const sim::SceneSpec& scene, double sigmaM, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> n(0, sigmaM);
-    std::vector<Observation> out;
-    for (std::size_t t = 0; t < scene.targets.size(); ++t)
-        for (std::size_t k = 0; k < scene.scanners.size(); ++k)
-            if (sim::targetVisible(scene, t, k))
-                out.push_back({k, scene.targets[t].id, trueLocalCentre(scene, t, k) + Eigen::Vector3d(n(rng), n(rng), n(rng)), false});
-    return out;
-}
-
 std::vector<Pick> asPicks(const sim::SceneSpec& scene, const std::vector<Observation>& obs) {
     std::vector<Pick> p;
     for (const auto& o : obs) p.push_back({o.target, scene.scanners[o.scan].name, o.local});

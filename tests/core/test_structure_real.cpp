@@ -54,7 +54,16 @@ TEST(StructureReal, PclRoomScansGiveTheSameFourWalledRoomFromBothStations) {
         }
         // Most walls carry points of their own (the one behind the scanner's blind sector may not).
         EXPECT_GE(std::count_if(r->walls.begin(), r->walls.end(), [](const Wall& w) { return w.points >= 50; }), 3) << file;
-        EXPECT_NEAR(r->ceiling.z - r->floor.z, 2.91, 0.05) << file;
+        // Storey height against outside estimates, not our own earlier output. The floor is not one
+        // plane (the rig is 1-1.7 degrees off level and the floor sags), so estimates differ by how
+        // they take it: Open3D 0.16 segment_plane (1 cm, 10,000 iterations, seeds 0-3) on the
+        // returns below z = -0.9 and above z = 1.3, read on the scanner's axis: 2.951-2.956 m
+        // (room_scan1) and 2.961-2.962 m (room_scan2); the median of the floor and ceiling returns
+        // within 2 cm of their 5 mm histogram modes, within 1.5-5 m of the scanner: 2.911-2.927 m
+        // and 2.927-2.929 m. We must lie in that span, widened by 1 cm a side.
+        const double height = r->ceiling.z - r->floor.z;
+        EXPECT_GE(height, 2.90) << file;
+        EXPECT_LE(height, 2.972) << file;
         // The rays miss much of a sparse, unlevelled scan's walls; that is no floor-to-ceiling
         // opening (two such "doors" the width of their wall came out before).
         for (const Opening& o : r->openings) EXPECT_LT(o.z1 - o.z0, 0.97 * (r->ceiling.z - r->floor.z)) << file << " " << o.id;
