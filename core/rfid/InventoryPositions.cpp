@@ -108,7 +108,8 @@ Result<std::vector<Pose2D>> parsePoseLog(std::string_view text, std::string_view
         for (auto [name, slot] : {std::pair<std::string_view, double*>{"time_s", &p.tS}, {"x_m", &p.xM}, {"y_m", &p.yM},
                                   {"heading_deg", &headingDeg}})
             if (auto st = number(*t, row, line, name, where, true, *slot); !st) return st.error();
-        p.thetaRad = headingDeg * std::numbers::pi / 180.0;
+        // fmod first: a finite heading as large as 1e308 deg overflowed to an infinite angle.
+        p.thetaRad = std::fmod(headingDeg, 360.0) * std::numbers::pi / 180.0;
         if (!out.empty() && !(p.tS > out.back().tS))
             return cellError(where, line, *column(*t, "time_s"), "time_s", "times must increase (previous row: " +
                                                                               detail::shortestDouble(out.back().tS) + ")");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -53,6 +54,16 @@ TEST(RfidPositions, SampleFilesParse) {
     EXPECT_EQ((*antennas)[4].side, AntennaSide::Right);
     EXPECT_EQ((*antennas)[4].heightM, 1.0);
     EXPECT_EQ((*antennas)[4].rangeM, 0.6);
+}
+
+// Found by fuzz_inventory: a finite heading of 1e308 deg overflowed to an infinite angle, which
+// every later interpolation and estimate then carried.
+TEST(RfidPositions, AHugeFiniteHeadingGivesAFiniteAngleOnTheSameBearing) {
+    auto poses = parsePoseLog("time_s,x_m,y_m,heading_deg\n1,0,0,1e308\n2,1,0,450\n", "p.csv");
+    ASSERT_TRUE(poses.ok()) << poses.error().describe();
+    EXPECT_TRUE(std::isfinite((*poses)[0].thetaRad));
+    EXPECT_NEAR(std::remainder((*poses)[0].thetaRad - std::fmod(1e308, 360.0) * std::numbers::pi / 180, 2 * std::numbers::pi), 0, 1e-12);
+    EXPECT_NEAR(std::remainder((*poses)[1].thetaRad - std::numbers::pi / 2, 2 * std::numbers::pi), 0, 1e-12);
 }
 
 TEST(RfidPositions, BadPoseAndAntennaFilesNameLineAndColumn) {
