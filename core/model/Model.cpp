@@ -112,7 +112,7 @@ Result<Model> fromJson(const std::string& text, const std::string& subject) {
     json j;
     try { // parsed with exceptions because only the exception carries the byte position of the fault
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse_error, and out_of_range for a number such as 1e400
         return bad(std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) return bad("top level is not an object");

@@ -51,6 +51,15 @@ TEST(ModelJson, UnusableDocumentsFailWithTheFileName) {
     EXPECT_NE(missing.error().message.find("does-not-exist.json"), std::string::npos);
 }
 
+// Found by fuzz_model_json: a number beyond double's range made the JSON parser throw
+// out_of_range, which nothing caught, so opening such a model.json ended the program.
+TEST(ModelJson, ANumberBeyondDoublesRangeIsAnErrorNotACrash) {
+    auto r = model::fromJson(R"({"schema":"scantag.model/1","scans":[],"registration":{"rms_m":1e400}})", "huge.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::MalformedFile);
+    EXPECT_NE(r.error().message.find("huge.json"), std::string::npos) << r.error().message;
+}
+
 TEST(ModelJson, BadScanEntriesAreReportedAndSkipped) {
     auto m = model::fromJson(R"({"schema":"scantag.model/1","scans":[
         {"name":"no file"},
