@@ -20,6 +20,7 @@
 #include "widgets/shell/MessageBar.h"
 #include "widgets/shell/PickCollection.h"
 #include "widgets/shell/ProjectDocument.h"
+#include "widgets/shell/ProjectRecovery.h"
 #include "widgets/shell/ScanCollection.h"
 #include "widgets/shell/StructureCollection.h"
 #include "widgets/shell/TagCollection.h"
@@ -375,13 +376,10 @@ TEST(GuiProjectFile, DamagedForeignAndNewerFilesAreRefusedUnchangedAndTheSession
     EXPECT_TRUE(logged);
 }
 
-TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedState) {
-    const QString dir = scratchDir("project-crash");
-    const QString recoveryDir = dir + "/recovery";
-    qputenv("SCANTAG_RECOVERY_DIR", recoveryDir.toLocal8Bit());
-    qputenv("SCANTAG_AUTOSAVE_MS", "400");
-    // The project the child opens, saved here first.
-    const QString file = dir + "/crash.stproj";
+// A real crash: a saved project (two scans) is opened by a `scantag` child, which loads a third
+// scan, autosaves it into the recovery folder and is killed with SIGKILL. `markers` gets the
+// session markers it left.
+void crashASession(const QString& dir, const QString& recoveryDir, const QString& file, QStringList& markers) {
     {
         MainWindow win;
         win.show();
@@ -398,7 +396,6 @@ TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedSt
     ASSERT_GT(pid, 0);
     QElapsedTimer t;
     t.start();
-    QStringList markers;
     while (markers.isEmpty() && t.elapsed() < 60000) {
         QTest::qWait(100);
         markers = QDir(recoveryDir).entryList({"session-*.json"}, QDir::Files);
@@ -410,6 +407,17 @@ TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedSt
     auto userFile = scantag::project::loadProject(file.toStdString());
     ASSERT_TRUE(scantag::project::testing::isOk(userFile));
     EXPECT_EQ(userFile->scans.size(), 2u);
+}
+
+TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedState) {
+    const QString dir = scratchDir("project-crash");
+    const QString recoveryDir = dir + "/recovery";
+    qputenv("SCANTAG_RECOVERY_DIR", recoveryDir.toLocal8Bit());
+    qputenv("SCANTAG_AUTOSAVE_MS", "400");
+    // The project the child opens, saved here first.
+    const QString file = dir + "/crash.stproj";
+    QStringList markers;
+    ASSERT_NO_FATAL_FAILURE(crashASession(dir, recoveryDir, file, markers));
 
     MainWindow win;
     win.show();
@@ -436,6 +444,51 @@ TEST(GuiProjectFile, AKilledSessionIsOfferedForRecoveryAndRecoversItsAutosavedSt
     win.messageBar()->showProblems(QStringLiteral("a problem"), {});
     EXPECT_NE(win.messageBar()->palette().color(QPalette::Window), offerTone);
     win.projectActions()->setAsker([](const QString&) { return QMessageBox::Discard; });
+    qunsetenv("SCANTAG_RECOVERY_DIR");
+    qunsetenv("SCANTAG_AUTOSAVE_MS");
+}
+
+// Discard throws the autosave away: the marker and the recovery file go, nothing is opened, the
+// user's project keeps its two scans, and the next start offers nothing.
+TEST(GuiProjectFile, DiscardingTheRecoveryOfferRemovesTheAutosaveAndOpensNothing) {
+    const QString dir = scratchDir("project-crash-discard");
+    const QString recoveryDir = dir + "/recovery";
+    qputenv("SCANTAG_RECOVERY_DIR", recoveryDir.toLocal8Bit());
+    qputenv("SCANTAG_AUTOSAVE_MS", "400");
+    const QString file = dir + "/crash.stproj";
+    QStringList markers;
+    ASSERT_NO_FATAL_FAILURE(crashASession(dir, recoveryDir, file, markers));
+    const auto sessions = w::recovery::leftBehind();
+    ASSERT_EQ(sessions.size(), 1);
+    const QString recoveryFile = sessions.front().recoveryFile;
+    ASSERT_TRUE(QFileInfo::exists(recoveryFile));
+    {
+        MainWindow win;
+        win.show();
+        ASSERT_TRUE(win.messageBar()->isVisible());
+        const auto buttons = win.messageBar()->actionButtons();
+        ASSERT_EQ(buttons.size(), 2);
+        ASSERT_EQ(buttons[1]->text(), "Discard");
+        QSignalSpy opened(doc(win), &w::ProjectDocument::opened);
+        buttons[1]->click();
+        QTest::qWait(200);
+        EXPECT_FALSE(win.messageBar()->isVisible());
+        EXPECT_EQ(opened.count(), 0);
+        EXPECT_EQ(win.scanCollection()->count(), 0);
+        EXPECT_TRUE(doc(win)->filePath().isEmpty());
+        EXPECT_FALSE(QFileInfo::exists(recoveryDir + "/" + markers.front()));
+        EXPECT_FALSE(QFileInfo::exists(recoveryFile));
+        bool logged = false;
+        for (int i = 0; i < win.logPanel()->entryCount(); ++i) logged = logged || win.logPanel()->entryText(i).contains("Discarded");
+        EXPECT_TRUE(logged);
+    }
+    EXPECT_TRUE(w::recovery::leftBehind().isEmpty());
+    auto userFile = scantag::project::loadProject(file.toStdString());
+    ASSERT_TRUE(scantag::project::testing::isOk(userFile));
+    EXPECT_EQ(userFile->scans.size(), 2u);
+    MainWindow again;
+    again.show();
+    EXPECT_FALSE(again.messageBar()->isVisible());
     qunsetenv("SCANTAG_RECOVERY_DIR");
     qunsetenv("SCANTAG_AUTOSAVE_MS");
 }

@@ -144,6 +144,15 @@ TEST_F(GuiStructure, ModelJsonOpensShowingItsStructure) {
 
 TEST_F(GuiStructure, DetectionThroughThePanelFindsTheTruthInOneUndoStep) {
     const auto truth = groundTruth();
+    // The loaded structure is what the same detection gave in `scantag-cli run`, so an undo that did
+    // nothing would look like one that worked; delete an opening first, so the state the undo must
+    // return to differs from the detection's.
+    ASSERT_FALSE(structure()->current().openings.empty());
+    panel()->selectElement(QString::fromStdString(structure()->current().openings.front().id));
+    ASSERT_TRUE(panel()->editBox()->deleteButton()->isEnabled());
+    QTest::mouseClick(panel()->editBox()->deleteButton(), Qt::LeftButton);
+    const auto edited = structure()->current();
+    ASSERT_EQ(edited.openings.size() + 1, truth["openings"].size());
     const int before = stack()->count();
     ASSERT_TRUE(detect()) << panel()->messageText().toStdString();
     const auto& s = structure()->current();
@@ -171,11 +180,17 @@ TEST_F(GuiStructure, DetectionThroughThePanelFindsTheTruthInOneUndoStep) {
     EXPECT_GT(img->count(scantag::structure::CellLabel::Occupied), 0u);
     showStructureDock();
     saveScreenshot(*win_, "detected-opening-selected.png");
-    // Undo goes back to what was loaded; redo returns the run.
+    // Undo goes back to the edited structure, in the collection and in the panel's list; redo
+    // returns the run.
     const std::string detected = jsonOf(s);
+    ASSERT_NE(jsonOf(edited), detected);
     stack()->undo();
+    EXPECT_EQ(stack()->index(), before);
+    EXPECT_EQ(jsonOf(structure()->current()), jsonOf(edited));
+    EXPECT_EQ(m->countOf(w::StructureRowKind::Opening), int(edited.openings.size()));
     stack()->redo();
     EXPECT_EQ(jsonOf(structure()->current()), detected);
+    EXPECT_EQ(m->countOf(w::StructureRowKind::Opening), int(truth["openings"].size()));
 }
 
 TEST_F(GuiStructure, DeleteAnOpeningUndoRedo) {
