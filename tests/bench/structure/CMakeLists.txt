@@ -6,5 +6,7 @@ add_executable(scantag-bench-structure StructureBench.cpp)
 target_link_libraries(scantag-bench-structure PRIVATE scantag::core pcl_filters pcl_common)
 target_compile_options(scantag-bench-structure PRIVATE -Wall -Wextra)
 
-add_test(NAME bench_structure_smoke COMMAND scantag-bench-structure --steps 0.4 --voxel-peer 0.02)
+# --check 1: the smoke run fails (exit 3) on its own accuracy and PCL-agreement limits, not only
+# when it crashes.
+add_test(NAME bench_structure_smoke COMMAND scantag-bench-structure --steps 0.4 --voxel-peer 0.02 --check 1)
 set_tests_properties(bench_structure_smoke PROPERTIES LABELS core TIMEOUT 600)

@@ -2,7 +2,10 @@
 // voxel grid against PCL's VoxelGrid on the same merged cloud in the same run, and accuracy
 // against ground truth. Usage:
 //   scantag-bench-structure [--steps 0.16,0.08] [--layout rect|L|skew] [--seed N] [--scans 2..4]
-//                           [--voxel-peer 0.02] [--threads 2] [--moldings 0|1]
+//                           [--voxel-peer 0.02] [--threads 2] [--moldings 0|1] [--check 1]
+// With --check 1 (the CTest smoke run) the run fails, exit 3, when its accuracy against the ground
+// truth or its agreement with PCL's voxel grid and outlier filter is worse than the limits in
+// smokeChecks(); each limit is a small multiple of what the smoke run measures (docs/benchmarks.md).
 #include "core/rfid/TagTableCsv.h"
 #include "core/sim/SceneGenerator.h"
 #include "core/sim/ScanSimulator.h"
@@ -121,6 +124,52 @@ void accuracy(const sim::SceneSpec& truth, const structure::StructureResult& r, 
     }
 }
 
+// One pass/fail line per limit; false when any failed.
+class Checks {
+public:
+    void atMost(const char* what, double got, double limit) { line(what, got <= limit, got, "<=", limit); }
+    void atLeast(const char* what, double got, double limit) { line(what, got >= limit, got, ">=", limit); }
+    void exactly(const char* what, double got, double want) { line(what, got == want, got, "==", want); }
+    bool ok() const { return failed_ == 0; }
+    int failed() const { return failed_; }
+
+private:
+    void line(const char* what, bool pass, double got, const char* op, double limit) {
+        std::printf("check %-34s %12.6g %s %-12.6g %s\n", what, got, op, limit, pass ? "ok" : "FAILED");
+        failed_ += !pass;
+    }
+    int failed_ = 0;
+};
+
+// The smoke run's limits (rect seed 1, 3 scans, 0.4 deg, voxel 0.02 m); the figure it measured
+// (commit of this change) beside each, so a regression several times smaller than a failure shows.
+namespace smoke {
+constexpr double kWallOffsetM = 0.0012;     // measured 0.4 mm
+constexpr double kWallAngleDeg = 0.025;     // 0.008 deg
+constexpr double kEndpointM = 0.0012;       // 0.4 mm
+constexpr double kFloorM = 0.0003;          // 0.1 mm
+constexpr double kCeilingM = 0.0024;        // 0.8 mm
+constexpr double kTaggedSizeM = 0.0015;     // 0.5 mm (tags.csv holds millimetres)
+constexpr double kTaggedCentreM = 0.012;    // 4.4 mm
+constexpr double kVoxelCountShare = 1e-5;   // 1 voxel in 333,086 (3e-6)
+constexpr double kOutlierAgreement = 0.9999; // 100 % of 333,085 voxels
+} // namespace smoke
+
+void smokeChecks(const Accuracy& a, Checks& c) {
+    c.exactly("walls found", a.wallsFound, a.wallsTruth);
+    c.exactly("openings found", a.openingsFound, a.openingsTruth);
+    c.exactly("openings matched", a.openingsMatched, a.openingsTruth);
+    c.exactly("opening kinds right", a.kindsRight, a.openingsTruth);
+    c.atMost("wall offset m", a.wallOffsetM, smoke::kWallOffsetM);
+    c.atMost("wall angle deg", a.wallAngleDeg, smoke::kWallAngleDeg);
+    c.atMost("wall endpoint m", a.endpointM, smoke::kEndpointM);
+    c.atMost("floor m", a.floorM, smoke::kFloorM);
+    c.atMost("ceiling m", a.ceilingM, smoke::kCeilingM);
+    c.atMost("tagged opening size m", a.taggedSizeM, smoke::kTaggedSizeM);
+    c.atMost("tagged opening centre m", a.taggedCentreM, smoke::kTaggedCentreM);
+    c.exactly("walls with an EPC", a.taggedWallsWithEpc, a.wallsTruth);
+}
+
 std::vector<double> parseList(const char* s) {
     std::vector<double> v;
     std::stringstream ss(s);
@@ -137,7 +186,8 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     int scansN = 3, threads = 2;
     double peerVoxel = 0.02;
-    bool moldings = false;
+    bool moldings = false, check = false;
+    Checks checks;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--steps")) steps = parseList(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--layout")) layout = argv[i + 1];
@@ -146,6 +196,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--voxel-peer")) peerVoxel = std::stod(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--moldings")) moldings = std::stoi(argv[i + 1]) != 0;
+        else if (!std::strcmp(argv[i], "--check")) check = std::stoi(argv[i + 1]) != 0;
         else { std::fprintf(stderr, "unknown option %s\n", argv[i]); return 2; }
     }
     auto lay = sim::parseLayout(layout);
@@ -214,6 +265,7 @@ int main(int argc, char** argv) {
                         "share %.1f mm\n",
                         a.moldingsFound, a.moldingsMatched, a.moldingsTruth, a.moldingProfileM * 1000, a.moldingDepthM * 1000,
                         a.moldingLengthM * 1000);
+        if (check) smokeChecks(a, checks);
 
         // Voxel grid, side by side: ours (merge + transform included) and PCL's on the merged cloud.
         t0 = Clock::now();
@@ -236,6 +288,11 @@ int main(int argc, char** argv) {
         const double pclS = since(t0);
         std::printf("voxel grid %.3f m: ours %.3f s -> %zu points; PCL VoxelGrid %.3f s -> %zu points; PCL/ours %.2f\n", peerVoxel,
                     oursS, ours->cloud.size(), pclS, filtered.size(), pclS / oursS);
+        // Both grids put one point in each occupied voxel; they may differ only where a point lies
+        // on a voxel boundary and float rounding puts it on the other side.
+        if (check)
+            checks.atMost("voxel count |ours - PCL| / PCL", std::abs(double(ours->cloud.size()) - double(filtered.size())) / double(std::max<std::size_t>(1, filtered.size())),
+                          smoke::kVoxelCountShare);
 
         // Outlier removal, side by side on our voxelised cloud (same k and sigma).
         t0 = Clock::now();
@@ -261,6 +318,12 @@ int main(int argc, char** argv) {
                     "same decision for %.4f%% of points; PCL/ours %.2f\n",
                     p.outlierNeighbours, p.outlierSigma, ours->cloud.size(), oursSor, oursKept, pclSor, kept.size(),
                     100.0 * double(agree) / double(std::max<std::size_t>(1, pclKeep.size())), pclSor / oursSor);
+        if (check)
+            checks.atLeast("outliers: same decision as PCL", double(agree) / double(std::max<std::size_t>(1, pclKeep.size())), smoke::kOutlierAgreement);
+    }
+    if (check && !checks.ok()) {
+        std::printf("%d check(s) FAILED\n", checks.failed());
+        return 3;
     }
     return 0;
 }
