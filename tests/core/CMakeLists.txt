@@ -28,14 +28,16 @@ target_compile_definitions(test_core_io_las PRIVATE
 scantag_add_test(NAME test_core_io_e57 LABEL core
   SOURCES test_io_e57.cpp test_io_e57_robustness.cpp test_io_e57_oracle.cpp
   LIBS scantag::core nlohmann_json::nlohmann_json)
-# the web-e57 oracle test skips unless <build>/oracles/e57 (or SCANTAG_E57_ORACLE_DIR at run time)
-# holds node_modules/web-e57: npm install --prefix <build>/oracles/e57 web-e57@1.2.0
+# the web-e57 oracle test needs <build>/oracles/e57 (or SCANTAG_E57_ORACLE_DIR at run time) to hold
+# node_modules/web-e57 (installer/oracles.sh installs it); without it the test skips, and under
+# CI=true it fails
 target_compile_definitions(test_core_io_e57 PRIVATE
   SCANTAG_E57_ORACLE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/oracles/e57_oracle.mjs"
   SCANTAG_E57_ORACLE_DIR="${CMAKE_BINARY_DIR}/oracles/e57")
 
-# --- rfid (h-rfid): tag table, EPC decoding, payload codec; the node-epc oracle test skips
-# unless SCANTAG_NODE_EPC_DIR (or <build>/oracles/node-epc) holds node_modules/node-epc ---
+# --- rfid (h-rfid): tag table, EPC decoding, payload codec; the node-epc oracle test needs
+# SCANTAG_NODE_EPC_DIR (or <build>/oracles/node-epc) to hold node_modules/node-epc: it skips
+# without, and fails under CI=true ---
 scantag_add_test(NAME test_core_rfid LABEL core
   SOURCES test_rfid_tagtable.cpp test_rfid_epc.cpp test_rfid_payload.cpp test_rfid_epc_oracle.cpp ../app/RunProcess.cpp
   LIBS scantag::core nlohmann_json::nlohmann_json)
