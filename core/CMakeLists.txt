@@ -168,6 +168,7 @@ set(core_structure_sources
   structure/StructureDetector.cpp
   structure/TopView.cpp
   model/StructureJson.cpp
+  model/StructureCorrections.cpp model/Corrections.cpp
 )
 
 add_library(scantag_core STATIC

@@ -64,7 +64,6 @@ set(widgets_registration_sources
 # --- end registration panel ---
 # --- structure panel (s3-structgui) ---
 set(widgets_structure_sources
-  shell/StructureEdits.cpp shell/StructureEdits.h
   shell/StructureCollection.cpp shell/StructureCollection.h
   shell/StructureRecords.cpp
   panels/StructureColours.h

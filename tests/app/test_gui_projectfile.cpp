@@ -169,15 +169,8 @@ TEST(GuiProjectFile, SaveReopenGivesTheSameSessionAndSavesThatMoveNoPointsKeepTh
     st.detected = scantag::testing::handMadeRoom();
     st.source = "detection";
     structure(win)->setState(st);
-    w::StructureCorrection split;
-    split.kind = w::StructureCorrection::Kind::SplitWall;
-    split.element = "W3";
-    split.splitAtM = 1.5;
-    ASSERT_TRUE(scantag::project::testing::isOk(structure(win)->addCorrection(split)));
-    w::StructureCorrection gone;
-    gone.kind = w::StructureCorrection::Kind::DeleteOpening;
-    gone.element = "O1";
-    ASSERT_TRUE(scantag::project::testing::isOk(structure(win)->addCorrection(gone)));
+    ASSERT_TRUE(scantag::project::testing::isOk(structure(win)->addCorrection(scantag::model::SplitWall{"W3", 1.5})));
+    ASSERT_TRUE(scantag::project::testing::isOk(structure(win)->addCorrection(scantag::model::DeleteOpening{"O1"})));
     ASSERT_TRUE(saveAsAndWait(win, file));
     EXPECT_EQ(doc(win)->filePath(), file);
     EXPECT_FALSE(doc(win)->isModified());

@@ -396,21 +396,11 @@ TEST_F(GuiStructure, SessionPartRoundTripThroughAProjectFile) {
     // One correction of each kind on top of the detection, then save and load the project file.
     const auto& s0 = structure()->current();
     ASSERT_GE(s0.walls.size(), 3u);
-    w::StructureCorrection del;
-    del.kind = w::StructureCorrection::Kind::DeleteOpening;
-    del.element = s0.openings.back().id;
-    ASSERT_TRUE(w::pushCorrection(stack(), structure(), del));
-    w::StructureCorrection split;
-    split.kind = w::StructureCorrection::Kind::SplitWall;
-    split.element = s0.walls.back().id;
-    split.splitAtM = 0.3;
-    (void)w::pushCorrection(stack(), structure(), split); // may hit an opening; the others still count
+    ASSERT_TRUE(w::pushCorrection(stack(), structure(), scantag::model::DeleteOpening{s0.openings.back().id}));
+    // may hit an opening; the others still count
+    (void)w::pushCorrection(stack(), structure(), scantag::model::SplitWall{s0.walls.back().id, 0.3});
     const auto& o = structure()->current().openings.front();
-    w::StructureCorrection edit;
-    edit.kind = w::StructureCorrection::Kind::EditOpening;
-    edit.element = o.id;
-    edit.u0 = o.u0 + 0.01; edit.u1 = o.u1; edit.z0 = o.z0; edit.z1 = o.z1 - 0.02;
-    ASSERT_TRUE(w::pushCorrection(stack(), structure(), edit));
+    ASSERT_TRUE(w::pushCorrection(stack(), structure(), scantag::model::EditOpening{o.id, o.u0 + 0.01, o.u1, o.z0, o.z1 - 0.02}));
     scantag::project::ProjectContent content;
     content.elements.push_back({5, "table", R"({"x":1})"}); // another part's record: left alone
     structure()->saveTo(content);

@@ -80,3 +80,6 @@ add_dependencies(test_core_project project_crash_child)
 scantag_add_test(NAME test_core_structure LABEL core
   SOURCES test_structure.cpp test_structure_units.cpp test_structure_openings.cpp test_structure_columns.cpp test_structure_real.cpp test_structure_moldings.cpp test_structure_walls.cpp test_structure_opening_edges.cpp test_structure_tags.cpp
   LIBS scantag::core)
+
+# --- corrections (h16): structure corrections as operations on the model, corrections.json ---
+scantag_add_test(NAME test_core_corrections LABEL core SOURCES test_model_corrections.cpp LIBS scantag::core)

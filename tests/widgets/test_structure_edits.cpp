@@ -5,7 +5,8 @@
 #include "core/model/StructureJson.h"
 #include "widgets/panels/StructureListModel.h"
 #include "widgets/shell/StructureCollection.h"
-#include "widgets/shell/StructureEdits.h"
+#include "core/model/Corrections.h"
+#include "core/model/Model.h"
 #include "HandMadeRoom.h"
 
 #include <gtest/gtest.h>
@@ -16,12 +17,13 @@ using structure::CellLabel;
 
 namespace {
 
-StructureCorrection make(StructureCorrection::Kind k, std::string e, std::string other = {}) {
-    StructureCorrection c;
-    c.kind = k;
-    c.element = std::move(e);
-    c.other = std::move(other);
-    return c;
+// The core operation on a bare section, as StructureCollection applies it.
+Status applyCorrection(model::StructureSection& s, const model::Correction& c) {
+    model::Model m;
+    m.structure = std::move(s);
+    auto st = model::applyCorrection(m, c);
+    s = std::move(*m.structure);
+    return st;
 }
 
 std::string jsonOf(const model::StructureSection& s) { return model::detail::structureToJson(s).dump(); }
@@ -30,8 +32,7 @@ std::string jsonOf(const model::StructureSection& s) { return model::detail::str
 
 TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
     const auto s0 = scantag::testing::handMadeRoom();
-    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
-    split.splitAtM = 2.5;
+    auto split = model::SplitWall{"W1", 2.5};
     auto s = s0;
     ASSERT_TRUE(applyCorrection(s, split));
     ASSERT_EQ(s.walls.size(), 5u);
@@ -44,7 +45,7 @@ TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
     EXPECT_EQ(a->labels.cols, 25);
     EXPECT_EQ(b->labels.cols, 15);
     EXPECT_EQ(findOpening(s, "O1")->wall, "W1.1"); // the door lies before the cut
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1.1", "W1.2")));
+    ASSERT_TRUE(applyCorrection(s, model::MergeWalls{"W1.1", "W1.2"}));
     const auto* m = findWall(s, "W1.1+W1.2");
     ASSERT_NE(m, nullptr);
     EXPECT_LT((m->start - s0.walls[0].start).norm(), 1e-9);
@@ -58,8 +59,7 @@ TEST(StructureEdits, SplitThenMergeGivesTheWallBack) {
 
 TEST(StructureEdits, OpeningsBeyondTheCutMoveToTheSecondPiece) {
     auto s = scantag::testing::handMadeRoom();
-    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
-    split.splitAtM = 0.5;
+    auto split = model::SplitWall{"W1", 0.5};
     ASSERT_TRUE(applyCorrection(s, split));
     const auto* o = findOpening(s, "O1");
     EXPECT_EQ(o->wall, "W1.2");
@@ -70,18 +70,15 @@ TEST(StructureEdits, OpeningsBeyondTheCutMoveToTheSecondPiece) {
 TEST(StructureEdits, BadCorrectionsAreRefusedAndChangeNothing) {
     const auto s0 = scantag::testing::handMadeRoom();
     auto s = s0;
-    auto inDoor = make(StructureCorrection::Kind::SplitWall, "W1");
-    inDoor.splitAtM = 1.5;
+    auto inDoor = model::SplitWall{"W1", 1.5};
     auto st = applyCorrection(s, inDoor);
     ASSERT_FALSE(st);
     EXPECT_NE(st.error().message.find("inside opening O1"), std::string::npos) << st.error().message;
-    auto outside = make(StructureCorrection::Kind::SplitWall, "W2");
-    outside.splitAtM = 3.5; // W2 is 3 m long
+    auto outside = model::SplitWall{"W2", 3.5}; // W2 is 3 m long
     EXPECT_FALSE(applyCorrection(s, outside));
-    EXPECT_FALSE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1", "W1")));
-    EXPECT_FALSE(applyCorrection(s, make(StructureCorrection::Kind::DeleteOpening, "O9")));
-    auto tall = make(StructureCorrection::Kind::EditOpening, "O1");
-    tall.u0 = 1.0, tall.u1 = 1.9, tall.z0 = 0, tall.z1 = 2.6; // above the 2.5 m wall
+    EXPECT_FALSE(applyCorrection(s, model::MergeWalls{"W1", "W1"}));
+    EXPECT_FALSE(applyCorrection(s, model::DeleteOpening{"O9"}));
+    auto tall = model::EditOpening{"O1", 1.0, 1.9, 0, 2.6}; // above the 2.5 m wall
     st = applyCorrection(s, tall);
     ASSERT_FALSE(st);
     EXPECT_NE(st.error().message.find("O1"), std::string::npos);
@@ -90,13 +87,12 @@ TEST(StructureEdits, BadCorrectionsAreRefusedAndChangeNothing) {
 
 TEST(StructureEdits, DeletingAWallTakesItsOpeningsAndEditMovesTheCentre) {
     auto s = scantag::testing::handMadeRoom();
-    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
-    edit.u0 = 2.0, edit.u1 = 3.0, edit.z0 = 0.9, edit.z1 = 2.0;
+    auto edit = model::EditOpening{"O1", 2.0, 3.0, 0.9, 2.0};
     ASSERT_TRUE(applyCorrection(s, edit));
     const auto* o = findOpening(s, "O1");
     EXPECT_NEAR(o->centre.x(), 2.5, 1e-12);
     EXPECT_NEAR(o->centre.z(), 0.1 + 1.45, 1e-12);
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteWall, "W1")));
+    ASSERT_TRUE(applyCorrection(s, model::DeleteWall{"W1"}));
     EXPECT_EQ(s.walls.size(), 3u);
     EXPECT_TRUE(s.openings.empty());
 }
@@ -108,11 +104,10 @@ TEST(StructureEdits, ProjectRecordsRoundTripAndReplayCorrections) {
     st.detected = scantag::testing::handMadeRoom();
     st.source = "test";
     a.setState(st);
-    auto split = make(StructureCorrection::Kind::SplitWall, "W3");
-    split.splitAtM = 1.0;
+    auto split = model::SplitWall{"W3", 1.0};
     ASSERT_TRUE(a.addCorrection(split));
-    ASSERT_TRUE(a.addCorrection(make(StructureCorrection::Kind::DeleteOpening, "O1")));
-    EXPECT_FALSE(a.addCorrection(make(StructureCorrection::Kind::DeleteOpening, "O1"))); // already gone
+    ASSERT_TRUE(a.addCorrection(model::DeleteOpening{"O1"}));
+    EXPECT_FALSE(a.addCorrection(model::DeleteOpening{"O1"})); // already gone
     EXPECT_EQ(a.corrections().size(), 2u);
     project::ProjectContent content;
     a.saveTo(content);
@@ -143,8 +138,7 @@ TEST(StructureEdits, ProjectRecordsRoundTripAndReplayCorrections) {
 TEST(StructureEdits, MoldingsFollowASplitAndAMergeOfTheirWall) {
     const auto s0 = scantag::testing::handMadeRoomWithMoldings();
     auto s = s0;
-    auto split = make(StructureCorrection::Kind::SplitWall, "W1");
-    split.splitAtM = 3.0;
+    auto split = model::SplitWall{"W1", 3.0};
     ASSERT_TRUE(applyCorrection(s, split));
     EXPECT_EQ(findMolding(s, "M1")->wall, "W1.1"); // with its door
     EXPECT_EQ(findMolding(s, "M2")->wall, "W1.1");
@@ -162,7 +156,7 @@ TEST(StructureEdits, MoldingsFollowASplitAndAMergeOfTheirWall) {
     EXPECT_TRUE(a->tag.empty() && b->tag.empty());
     ASSERT_TRUE(findMolding(s, "M4.1") && findMolding(s, "M4.2"));
     EXPECT_EQ(findMolding(s, "M5")->wall, "W3");   // other walls untouched
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::MergeWalls, "W1.1", "W1.2")));
+    ASSERT_TRUE(applyCorrection(s, model::MergeWalls{"W1.1", "W1.2"}));
     const std::string merged = "W1.1+W1.2";
     for (const char* id : {"M1", "M2", "M3.1", "M3.2", "M4.1", "M4.2"}) {
         ASSERT_NE(findMolding(s, id), nullptr) << id;
@@ -175,8 +169,7 @@ TEST(StructureEdits, MoldingsFollowASplitAndAMergeOfTheirWall) {
 
 TEST(StructureEdits, AnEditedOpeningTakesItsArchitraveAndDeletionsTakeTheirMoldings) {
     auto s = scantag::testing::handMadeRoomWithMoldings();
-    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
-    edit.u0 = 2.0, edit.u1 = 2.9, edit.z0 = 0, edit.z1 = 2.0;
+    auto edit = model::EditOpening{"O1", 2.0, 2.9, 0, 2.0};
     ASSERT_TRUE(applyCorrection(s, edit));
     const auto* m = findMolding(s, "M1");
     EXPECT_NEAR(m->u0, 1.92, 1e-12);
@@ -184,21 +177,20 @@ TEST(StructureEdits, AnEditedOpeningTakesItsArchitraveAndDeletionsTakeTheirMoldi
     EXPECT_NEAR(m->z0, 0.0, 1e-12);
     EXPECT_NEAR(m->z1, 2.08, 1e-12);
     EXPECT_NEAR(m->lengthM, 2 * (2.0 + 0.04) + (0.9 + 0.08), 1e-12); // 0.1 m lower: two jambs shorter
-    auto inFrame = make(StructureCorrection::Kind::SplitWall, "W1");
-    inFrame.splitAtM = 1.95; // beside the door, within its architrave (1.92..2.98 after the edit)
+    auto inFrame = model::SplitWall{"W1", 1.95}; // beside the door, within its architrave (1.92..2.98 after the edit)
     const auto refused = applyCorrection(s, inFrame);
     ASSERT_FALSE(refused);
     EXPECT_NE(refused.error().message.find("inside architrave M1"), std::string::npos) << refused.error().message;
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteOpening, "O1")));
+    ASSERT_TRUE(applyCorrection(s, model::DeleteOpening{"O1"}));
     EXPECT_EQ(findMolding(s, "M1"), nullptr);
-    auto st = applyCorrection(s, make(StructureCorrection::Kind::DeleteMolding, "M9"));
+    auto st = applyCorrection(s, model::DeleteMolding{"M9"});
     ASSERT_FALSE(st);
     EXPECT_NE(st.error().message.find("no molding M9"), std::string::npos) << st.error().message;
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteMolding, "M5")));
+    ASSERT_TRUE(applyCorrection(s, model::DeleteMolding{"M5"}));
     EXPECT_EQ(findMolding(s, "M5"), nullptr);
-    ASSERT_TRUE(applyCorrection(s, make(StructureCorrection::Kind::DeleteWall, "W1")));
+    ASSERT_TRUE(applyCorrection(s, model::DeleteWall{"W1"}));
     EXPECT_TRUE(s.moldings.empty());
-    EXPECT_EQ(describe(make(StructureCorrection::Kind::DeleteMolding, "M5")), "Delete molding M5");
+    EXPECT_EQ(model::describe(model::DeleteMolding{"M5"}), "Delete molding M5");
 }
 
 // A skirting stops at a door's frame. The door moved 1 m along W1 and its frame now covers
@@ -206,8 +198,7 @@ TEST(StructureEdits, AnEditedOpeningTakesItsArchitraveAndDeletionsTakeTheirMoldi
 TEST(StructureEdits, AnEditedDoorClearsTheSkirtingFromItsNewFrame) {
     auto s = scantag::testing::handMadeRoomWithMoldings();
     const std::string m3Tag = findMolding(s, "M3")->tag;
-    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
-    edit.u0 = 2.0, edit.u1 = 2.9, edit.z0 = 0, edit.z1 = 2.1;
+    auto edit = model::EditOpening{"O1", 2.0, 2.9, 0, 2.1};
     ASSERT_TRUE(applyCorrection(s, edit));
     const auto* m3 = findMolding(s, "M3");
     ASSERT_NE(m3, nullptr);
@@ -220,11 +211,11 @@ TEST(StructureEdits, AnEditedDoorClearsTheSkirtingFromItsNewFrame) {
     EXPECT_NEAR(findMolding(s, "M5")->u1, 4.0, 1e-12);  // another wall
 
     // Wider: the frame reaches 3.88 m, then past the wall's end, and M3 is gone.
-    edit.u0 = 2.5, edit.u1 = 3.8;
+    edit.u0M = 2.5, edit.u1M = 3.8;
     ASSERT_TRUE(applyCorrection(s, edit));
     ASSERT_NE(findMolding(s, "M3"), nullptr);
     EXPECT_NEAR(findMolding(s, "M3")->u0, 3.88, 1e-12);
-    edit.u1 = 3.95;
+    edit.u1M = 3.95;
     ASSERT_TRUE(applyCorrection(s, edit));
     EXPECT_EQ(findMolding(s, "M3"), nullptr);
     EXPECT_NE(findMolding(s, "M2"), nullptr);
@@ -235,8 +226,7 @@ TEST(StructureEdits, AnEditedDoorClearsTheSkirtingFromItsNewFrame) {
 TEST(StructureEdits, ADoorAcrossARunCutsItInTwo) {
     auto s = scantag::testing::handMadeRoomWithMoldings();
     std::erase_if(s.moldings, [](const structure::Molding& m) { return m.kind == structure::MoldingKind::Architrave; });
-    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
-    edit.u0 = 2.5, edit.u1 = 3.2, edit.z0 = 0, edit.z1 = 2.0;
+    auto edit = model::EditOpening{"O1", 2.5, 3.2, 0, 2.0};
     ASSERT_TRUE(applyCorrection(s, edit));
     EXPECT_EQ(findMolding(s, "M3"), nullptr);
     const auto* a = findMolding(s, "M3.1");
@@ -253,8 +243,7 @@ TEST(StructureEdits, ADoorAcrossARunCutsItInTwo) {
     w.openings[0].kind = structure::OpeningKind::Window;
     w.openings[0].z0 = 0.9;
     std::erase_if(w.moldings, [](const structure::Molding& m) { return m.kind == structure::MoldingKind::Architrave; });
-    auto toFloor = make(StructureCorrection::Kind::EditOpening, "O1");
-    toFloor.u0 = 2.5, toFloor.u1 = 3.2, toFloor.z0 = 0.0, toFloor.z1 = 2.0;
+    auto toFloor = model::EditOpening{"O1", 2.5, 3.2, 0.0, 2.0};
     ASSERT_TRUE(applyCorrection(w, toFloor));
     EXPECT_NE(findMolding(w, "M3"), nullptr); // a window is not walked through
 }
@@ -265,7 +254,7 @@ TEST(StructureEdits, MoldingRecordsAndTheirDeletionRoundTrip) {
     st.present = true;
     st.detected = scantag::testing::handMadeRoomWithMoldings();
     a.setState(st);
-    ASSERT_TRUE(a.addCorrection(make(StructureCorrection::Kind::DeleteMolding, "M4")));
+    ASSERT_TRUE(a.addCorrection(model::DeleteMolding{"M4"}));
     project::ProjectContent content;
     a.saveTo(content);
     int moldingRecords = 0;
@@ -308,8 +297,7 @@ TEST(StructureEdits, AHiddenEdgeIsShownAsARangeUntilATagOrAnEditSetsIt) {
     EXPECT_NE(size.indexOf(QStringLiteral("left, top edges hidden")), -1) << size.toStdString();
 
     // The operator's rectangle is measured: every edge firm, nothing hidden any more.
-    auto edit = make(StructureCorrection::Kind::EditOpening, "O1");
-    edit.u0 = 0.8, edit.u1 = 1.9, edit.z0 = 0.9, edit.z1 = 2.1;
+    auto edit = model::EditOpening{"O1", 0.8, 1.9, 0.9, 2.1};
     ASSERT_TRUE(c.addCorrection(edit));
     const auto* e = findOpening(c.current(), "O1");
     EXPECT_TRUE(e->firmLeft && e->firmRight && e->firmBottom && e->firmTop);

@@ -1,5 +1,7 @@
 #include "widgets/panels/StructureCommands.h"
 
+#include "core/model/Model.h"
+
 #include <QUndoStack>
 
 namespace scantag::widgets {
@@ -16,8 +18,8 @@ void ReplaceStructureCommand::redo() {
     if (structure_) structure_->setState(after_);
 }
 
-StructureCorrectionCommand::StructureCorrectionCommand(StructureCollection* structure, StructureCorrection correction)
-    : QUndoCommand(QString::fromStdString(describe(correction))), structure_(structure), correction_(std::move(correction)) {}
+StructureCorrectionCommand::StructureCorrectionCommand(StructureCollection* structure, model::Correction correction)
+    : QUndoCommand(QString::fromStdString(model::describe(correction))), structure_(structure), correction_(std::move(correction)) {}
 
 void StructureCorrectionCommand::undo() {
     if (structure_) structure_->removeLastCorrection();
@@ -32,10 +34,11 @@ QString detectionStepName(const model::StructureSection& s) {
     return QObject::tr("Detect structure (%1 walls, %2 openings)").arg(s.walls.size()).arg(s.openings.size());
 }
 
-Status pushCorrection(QUndoStack* stack, StructureCollection* structure, const StructureCorrection& c) {
+Status pushCorrection(QUndoStack* stack, StructureCollection* structure, const model::Correction& c) {
     if (!structure || !structure->hasStructure()) return makeError(ErrorCode::InvalidArgument, "structure correction: no structure detected");
-    model::StructureSection trial = structure->current();
-    if (auto st = applyCorrection(trial, c); !st) return st;
+    model::Model trial;
+    trial.structure = structure->current();
+    if (auto st = model::checkCorrection(trial, c); !st) return st;
     stack->push(new StructureCorrectionCommand(structure, c));
     return {};
 }

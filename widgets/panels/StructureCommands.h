@@ -25,13 +25,13 @@ private:
 
 class StructureCorrectionCommand : public QUndoCommand {
 public:
-    StructureCorrectionCommand(StructureCollection* structure, StructureCorrection correction);
+    StructureCorrectionCommand(StructureCollection* structure, model::Correction correction);
     void undo() override;
     void redo() override;
 
 private:
     QPointer<StructureCollection> structure_;
-    StructureCorrection correction_;
+    model::Correction correction_;
 };
 
 // "Detect structure (4 walls, 3 openings)": the name of a detection step.
@@ -39,6 +39,6 @@ QString detectionStepName(const model::StructureSection& s);
 
 // Checks the correction against the current structure and, if it applies, pushes it as one undo
 // step; otherwise returns the error and pushes nothing.
-Status pushCorrection(QUndoStack* stack, StructureCollection* structure, const StructureCorrection& c);
+Status pushCorrection(QUndoStack* stack, StructureCollection* structure, const model::Correction& c);
 
 } // namespace scantag::widgets

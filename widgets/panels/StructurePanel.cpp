@@ -342,7 +342,7 @@ void StructurePanel::onSelectionChanged() {
     emit elementSelected(selectedElement());
 }
 
-Status StructurePanel::push(const StructureCorrection& c) {
+Status StructurePanel::push(const model::Correction& c) {
     if (!stack_) return makeError(ErrorCode::InvalidArgument, "structure correction: no undo stack");
     auto st = pushCorrection(stack_, structure_, c);
     if (!st) showMessage(LogLevel::Warning, QString::fromStdString(st.error().message));
@@ -353,11 +353,11 @@ Status StructurePanel::push(const StructureCorrection& c) {
 Status StructurePanel::deleteSelected() {
     const QString id = selectedElement();
     const auto& s = structure_->current();
-    StructureCorrection c;
-    c.element = id.toStdString();
-    if (findWall(s, c.element)) c.kind = StructureCorrection::Kind::DeleteWall;
-    else if (findOpening(s, c.element)) c.kind = StructureCorrection::Kind::DeleteOpening;
-    else if (findMolding(s, c.element)) c.kind = StructureCorrection::Kind::DeleteMolding;
+    const std::string element = id.toStdString();
+    model::Correction c;
+    if (findWall(s, element)) c = model::DeleteWall{element};
+    else if (findOpening(s, element)) c = model::DeleteOpening{element};
+    else if (findMolding(s, element)) c = model::DeleteMolding{element};
     else {
         showMessage(LogLevel::Warning, tr("Select a wall, an opening or a molding to delete."));
         return makeError(ErrorCode::InvalidArgument, "structure correction: delete needs a wall, an opening or a molding");
@@ -367,38 +367,24 @@ Status StructurePanel::deleteSelected() {
 
 Status StructurePanel::mergeSelectedWalls() {
     const QStringList ids = selectedElements();
-    StructureCorrection c;
-    c.kind = StructureCorrection::Kind::MergeWalls;
     if (ids.size() != 2) {
         showMessage(LogLevel::Warning, tr("Select exactly two walls to merge."));
         return makeError(ErrorCode::InvalidArgument, "structure correction: merge needs two walls");
     }
-    c.element = ids[0].toStdString();
-    c.other = ids[1].toStdString();
-    auto st = push(c);
+    auto st = push(model::MergeWalls{ids[0].toStdString(), ids[1].toStdString()});
     if (st) selectElement(ids[0] + QLatin1Char('+') + ids[1]);
     return st;
 }
 
 Status StructurePanel::splitSelectedWall(double atM) {
-    StructureCorrection c;
-    c.kind = StructureCorrection::Kind::SplitWall;
-    c.element = selectedElement().toStdString();
-    c.splitAtM = atM;
-    auto st = push(c);
-    if (st) selectElement(QString::fromStdString(c.element) + QStringLiteral(".1"));
+    const QString wall = selectedElement();
+    auto st = push(model::SplitWall{wall.toStdString(), atM});
+    if (st) selectElement(wall + QStringLiteral(".1"));
     return st;
 }
 
 Status StructurePanel::setSelectedOpeningRect(double u0, double u1, double z0, double z1) {
-    StructureCorrection c;
-    c.kind = StructureCorrection::Kind::EditOpening;
-    c.element = selectedElement().toStdString();
-    c.u0 = u0;
-    c.u1 = u1;
-    c.z0 = z0;
-    c.z1 = z1;
-    return push(c);
+    return push(model::EditOpening{selectedElement().toStdString(), u0, u1, z0, z1});
 }
 
 void StructurePanel::showMessage(LogLevel level, const QString& text) {

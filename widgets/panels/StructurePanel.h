@@ -12,7 +12,7 @@
 #include "core/base/Result.h"
 #include "core/model/StructureSection.h"
 #include "core/params/ParameterSet.h"
-#include "widgets/shell/StructureEdits.h"
+#include "core/model/Corrections.h"
 #include "widgets/tasks/TaskRunner.h"
 
 #include <QPointer>
@@ -91,7 +91,7 @@ private:
     void refreshRunState();
     void onSelectionChanged();
     void onStructureChanged();
-    Status push(const StructureCorrection& c);
+    Status push(const model::Correction& c);
     bool started_ = false;
     QStringList keepSelection_;
 

@@ -31,12 +31,15 @@ void StructureCollection::setState(StructureState state) {
     emit changed();
 }
 
-Status StructureCollection::addCorrection(const StructureCorrection& c) {
+Status StructureCollection::addCorrection(const model::Correction& c) {
     if (!state_.present) return makeError(ErrorCode::InvalidArgument, "structure correction: no structure detected");
-    model::StructureSection next = current_;
-    if (auto st = applyCorrection(next, c); !st) return st;
+    // The section travels into a model and back: applyCorrection leaves it unchanged on error.
+    model::Model m;
+    m.structure = std::move(current_);
+    auto st = model::applyCorrection(m, c);
+    current_ = std::move(*m.structure);
+    if (!st) return st;
     state_.corrections.push_back(c);
-    current_ = std::move(next);
     emit changed();
     return {};
 }
@@ -49,13 +52,15 @@ void StructureCollection::removeLastCorrection() {
 }
 
 void StructureCollection::recompute() {
-    current_ = state_.detected;
+    model::Model m;
+    m.structure = state_.detected;
     std::size_t applied = 0;
     for (const auto& c : state_.corrections) {
-        if (!applyCorrection(current_, c)) break;
+        if (!model::applyCorrection(m, c)) break;
         ++applied;
     }
     state_.corrections.resize(applied);
+    current_ = std::move(*m.structure);
 }
 
 StructureState StructureCollection::fromModel(const model::StructureSection& section, const std::filesystem::path& modelFile,

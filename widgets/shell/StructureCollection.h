@@ -1,7 +1,7 @@
 #pragma once
 // StructureCollection: the session's room structure. It owns what detection found (floor,
 // ceiling, walls with their occupancy label images, openings, moldings, columns, the tag
-// outcomes) and the operator's manual corrections, and serves the structure as corrected: current() is always the
+// outcomes) and the operator's manual corrections (core/model/Corrections.h), and serves the structure as corrected: current() is always the
 // detected structure with the corrections applied in order, so undoing a correction is dropping
 // it and a saved project replays them. Edits come through the undo commands
 // (widgets/panels/StructureCommands.h), which call the setters below; every change emits changed().
@@ -10,7 +10,7 @@
 // of types "structure", "floor", "ceiling", "wall", "opening", "column", "molding", and the
 // corrections to ProjectContent::corrections (docs/formats/project-structure.md). GUI thread only.
 #include "widgets/shell/SessionPart.h"
-#include "widgets/shell/StructureEdits.h"
+#include "core/model/Corrections.h"
 
 #include <QObject>
 #include <QString>
@@ -20,11 +20,16 @@
 
 namespace scantag::widgets {
 
+using model::findMolding;
+using model::findOpening;
+using model::findWall;
+using model::wallLengthM;
+
 // Everything the collection holds; commands keep one before and one after, so undo is exact.
 struct StructureState {
     bool present = false;                      // false: nothing detected or loaded
     model::StructureSection detected;          // walls carry their label images
-    std::vector<StructureCorrection> corrections;
+    std::vector<model::Correction> corrections;
     QString source;                            // where it came from, e.g. "detection" or a model.json
 };
 
@@ -37,14 +42,14 @@ public:
     const StructureState& state() const { return state_; }
     // The detected structure with every correction applied.
     const model::StructureSection& current() const { return current_; }
-    const std::vector<StructureCorrection>& corrections() const { return state_.corrections; }
+    const std::vector<model::Correction>& corrections() const { return state_.corrections; }
 
     // Replaces everything (a detection run, a load, an undo). A correction list that no longer
     // applies is cut at the first failing entry. Emits changed().
     void setState(StructureState state);
     void clear() { setState({}); }
     // Appends a correction if it applies to current(); otherwise returns the error and changes nothing.
-    Status addCorrection(const StructureCorrection& c);
+    Status addCorrection(const model::Correction& c);
     // Drops the last correction (undo of addCorrection). Emits changed().
     void removeLastCorrection();
 

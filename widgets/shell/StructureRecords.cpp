@@ -28,9 +28,9 @@ bool isStructureType(const std::string& t) {
     return std::find(kElementTypes.begin(), kElementTypes.end(), t) != kElementTypes.end();
 }
 
-bool isCorrectionType(const std::string& t) {
-    return std::any_of(std::begin(kCorrectionKinds), std::end(kCorrectionKinds), [&](auto k) { return toString(k) == t; });
-}
+// The corrections table is shared with other parts (furniture review, labels): this one owns the
+// records of the structure operations only.
+bool isCorrectionType(const std::string& t) { return model::partOfType(t) == "structure"; }
 
 json labelsToJson(const structure::LabelImage& l) {
     json runs = json::array();
@@ -64,45 +64,6 @@ structure::LabelImage labelsFromJson(const json& j) {
     l.cellM = j.value("cell_m", 0.02);
     l.cells = std::move(cells);
     return l;
-}
-
-json correctionToJson(const StructureCorrection& c) {
-    json j = {{"element", c.element}};
-    switch (c.kind) {
-    case StructureCorrection::Kind::MergeWalls: j["other"] = c.other; break;
-    case StructureCorrection::Kind::SplitWall: j["split_at_m"] = c.splitAtM; break;
-    case StructureCorrection::Kind::EditOpening: j["u_m"] = {c.u0, c.u1}; j["z_m"] = {c.z0, c.z1}; break;
-    default: break;
-    }
-    return j;
-}
-
-bool correctionFromJson(const std::string& type, const json& j, StructureCorrection& c) {
-    using K = StructureCorrection::Kind;
-    bool known = false;
-    for (K k : kCorrectionKinds)
-        if (toString(k) == type) { c.kind = k; known = true; }
-    if (!known || !j.is_object() || !j.value("element", json()).is_string()) return false;
-    c.element = j["element"].get<std::string>();
-    auto pair = [&](const char* key, double& a, double& b) {
-        const auto& v = j.value(key, json());
-        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
-        a = v[0].get<double>();
-        b = v[1].get<double>();
-        return true;
-    };
-    switch (c.kind) {
-    case K::MergeWalls:
-        if (!j.value("other", json()).is_string()) return false;
-        c.other = j["other"].get<std::string>();
-        return true;
-    case K::SplitWall:
-        if (!j.value("split_at_m", json()).is_number()) return false;
-        c.splitAtM = j["split_at_m"].get<double>();
-        return true;
-    case K::EditOpening: return pair("u_m", c.u0, c.u1) && pair("z_m", c.z0, c.z1);
-    default: return true;
-    }
 }
 
 } // namespace
@@ -139,10 +100,10 @@ void StructureCollection::saveTo(project::ProjectContent& content) const {
     }
     std::int64_t next = 1;
     for (const auto& c : state_.corrections) {
-        const auto it = recordOf.find(c.element);
+        const auto it = recordOf.find(model::subjectOf(c));
         // Elements a correction made (a merged or split wall) have no record: 0, and the id in the JSON.
-        content.corrections.push_back({next++, it == recordOf.end() ? 0 : it->second, std::string(toString(c.kind)),
-                                       correctionToJson(c).dump()});
+        content.corrections.push_back({next++, it == recordOf.end() ? 0 : it->second, std::string(model::typeOf(c)),
+                                       model::recordJson(c)});
     }
 }
 
@@ -182,8 +143,8 @@ void StructureCollection::loadFrom(const project::ProjectContent& content) {
             if (isCorrectionType(c.type)) cs.push_back(&c);
         std::sort(cs.begin(), cs.end(), [](auto* a, auto* b) { return a->id < b->id; });
         for (const auto* c : cs) {
-            StructureCorrection sc;
-            if (correctionFromJson(c->type, json::parse(c->json, nullptr, false), sc)) st.corrections.push_back(sc);
+            // A malformed record is skipped, as it always was; replay stops where one no longer applies.
+            if (auto sc = model::fromRecord(c->type, c->json)) st.corrections.push_back(std::move(*sc));
         }
     }
     setState(std::move(st));

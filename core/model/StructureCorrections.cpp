@@ -1,10 +1,19 @@
-#include "widgets/shell/StructureEdits.h"
+// The structure operations of core/model/Corrections.h. Moldings follow their wall and opening:
+// deleting either deletes them, a merge carries them over, a split cuts a run in two, an edited
+// opening takes its architrave along at the same profile, and an edited door clears the skirting
+// from its new frame. Each checks before it changes anything; the callers in Corrections.cpp apply
+// to a copy anyway, so a list is all or nothing.
+#include "core/model/StructureCorrections.h"
+
+#include "core/model/Model.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace scantag::widgets {
+namespace scantag::model {
 
 using structure::CellLabel;
 using structure::LabelImage;
@@ -15,7 +24,7 @@ using structure::Wall;
 
 namespace {
 
-Error bad(const std::string& what) { return makeError(ErrorCode::InvalidArgument, "structure correction: " + what); }
+Error bad(const std::string& what) { return makeError(ErrorCode::InvalidArgument, what); }
 
 std::string fmt(double v) {
     char b[32];
@@ -23,7 +32,7 @@ std::string fmt(double v) {
     return b;
 }
 
-Wall* wallOf(model::StructureSection& s, const std::string& id) {
+Wall* wallOf(StructureSection& s, const std::string& id) {
     for (auto& w : s.walls)
         if (w.id == id) return &w;
     return nullptr;
@@ -83,7 +92,7 @@ LabelImage mergedLabels(const Wall& merged, const Wall& a, const Wall& b) {
     return out;
 }
 
-Status deleteWall(model::StructureSection& s, const std::string& id) {
+Status deleteWall(StructureSection& s, const std::string& id) {
     if (!wallOf(s, id)) return bad("no wall " + id);
     std::erase_if(s.walls, [&](const Wall& w) { return w.id == id; });
     std::erase_if(s.openings, [&](const Opening& o) { return o.wall == id; });
@@ -92,7 +101,7 @@ Status deleteWall(model::StructureSection& s, const std::string& id) {
     return {};
 }
 
-Status deleteOpening(model::StructureSection& s, const std::string& id) {
+Status deleteOpening(StructureSection& s, const std::string& id) {
     const auto before = s.openings.size();
     std::erase_if(s.openings, [&](const Opening& o) { return o.id == id; });
     if (s.openings.size() == before) return bad("no opening " + id);
@@ -100,14 +109,14 @@ Status deleteOpening(model::StructureSection& s, const std::string& id) {
     return {};
 }
 
-Status deleteMolding(model::StructureSection& s, const std::string& id) {
+Status deleteMolding(StructureSection& s, const std::string& id) {
     const auto before = s.moldings.size();
     std::erase_if(s.moldings, [&](const Molding& m) { return m.id == id; });
     if (s.moldings.size() == before) return bad("no molding " + id);
     return {};
 }
 
-Status mergeWalls(model::StructureSection& s, const std::string& ida, const std::string& idb) {
+Status mergeWalls(StructureSection& s, const std::string& ida, const std::string& idb) {
     if (ida == idb) return bad("cannot merge wall " + ida + " with itself");
     Wall* a = wallOf(s, ida);
     Wall* b = wallOf(s, idb);
@@ -176,7 +185,7 @@ Molding cutRun(Molding& g, double lo, double hi) {
     return rest;
 }
 
-Status splitWall(model::StructureSection& s, const std::string& id, double atM) {
+Status splitWall(StructureSection& s, const std::string& id, double atM) {
     Wall* w = wallOf(s, id);
     if (!w) return bad("no wall " + id);
     const double len = wallLengthM(*w);
@@ -243,7 +252,7 @@ Status splitWall(model::StructureSection& s, const std::string& id, double atM) 
 // A skirting cannot run through a door or its frame: the parts of the wall's skirting runs inside
 // [lo, hi] go. A run across the whole span is cut in two, as a split does; a trimmed run keeps
 // its tag, being the same run, only shorter.
-void clearSkirtingFrom(model::StructureSection& s, const std::string& wall, double lo, double hi) {
+void clearSkirtingFrom(StructureSection& s, const std::string& wall, double lo, double hi) {
     std::vector<Molding> pieces;
     std::erase_if(s.moldings, [&](Molding& g) {
         if (g.wall != wall || g.kind != MoldingKind::Skirting || g.u1 <= lo || g.u0 >= hi) return false;
@@ -264,19 +273,20 @@ void clearSkirtingFrom(model::StructureSection& s, const std::string& wall, doub
     s.moldings.insert(s.moldings.end(), pieces.begin(), pieces.end());
 }
 
-Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
+Status editOpening(StructureSection& s, const EditOpening& e) {
+    struct { double u0, u1, z0, z1; } c{e.u0M, e.u1M, e.z0M, e.z1M};
     Opening* o = nullptr;
     for (auto& x : s.openings)
-        if (x.id == c.element) o = &x;
-    if (!o) return bad("no opening " + c.element);
+        if (x.id == e.opening) o = &x;
+    if (!o) return bad("no opening " + e.opening);
     const Wall* w = findWall(s, o->wall);
-    if (!w) return bad("opening " + c.element + " lies on wall " + o->wall + ", which no longer exists");
+    if (!w) return bad("opening " + e.opening + " lies on wall " + o->wall + ", which no longer exists");
     const double len = wallLengthM(*w), tol = 1e-6;
     if (!(c.u0 >= -tol && c.u1 <= len + tol && c.u1 - c.u0 >= 0.01))
-        return bad("opening " + c.element + ": " + fmt(c.u0) + ".." + fmt(c.u1) + " m does not fit along wall " + w->id + " (0.." +
+        return bad("opening " + e.opening + ": " + fmt(c.u0) + ".." + fmt(c.u1) + " m does not fit along wall " + w->id + " (0.." +
                    fmt(len) + " m)");
     if (!(c.z0 >= -tol && c.z1 <= w->heightM + tol && c.z1 - c.z0 >= 0.01))
-        return bad("opening " + c.element + ": " + fmt(c.z0) + ".." + fmt(c.z1) + " m does not fit the wall's height (0.." +
+        return bad("opening " + e.opening + ": " + fmt(c.z0) + ".." + fmt(c.z1) + " m does not fit the wall's height (0.." +
                    fmt(w->heightM) + " m)");
     for (Molding& g : s.moldings) {
         if (g.opening != o->id) continue;
@@ -304,68 +314,135 @@ Status editOpening(model::StructureSection& s, const StructureCorrection& c) {
     return {};
 }
 
+// A correction of the structure needs one: detection (or a loaded model.json) made it.
+Result<StructureSection*> structureOf(Model& m) {
+    if (!m.structure) return bad("the model has no structure section (run detection first)");
+    return &*m.structure;
+}
+
+// The JSON fields of the operations; errors name the field (Corrections.cpp adds the entry).
+Error badField(const char* key, const char* expected) {
+    return makeError(ErrorCode::MalformedFile, std::string(key) + ": expected " + expected);
+}
+
+Result<std::string> idField(const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_string() || it->get<std::string>().empty()) return badField(key, "an element id (a non-empty string)");
+    return it->get<std::string>();
+}
+
+Result<double> numberField(const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_number() || !std::isfinite(it->get<double>())) return badField(key, "a finite number");
+    return it->get<double>();
+}
+
+Result<std::pair<double, double>> rangeField(const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_array() || it->size() != 2 || !(*it)[0].is_number() || !(*it)[1].is_number() ||
+        !std::isfinite((*it)[0].get<double>()) || !std::isfinite((*it)[1].get<double>()))
+        return badField(key, "[low, high] in metres");
+    return std::pair((*it)[0].get<double>(), (*it)[1].get<double>());
+}
+
 } // namespace
 
-std::string_view toString(StructureCorrection::Kind k) {
-    switch (k) {
-    case StructureCorrection::Kind::DeleteWall: return "delete-wall";
-    case StructureCorrection::Kind::DeleteOpening: return "delete-opening";
-    case StructureCorrection::Kind::MergeWalls: return "merge-walls";
-    case StructureCorrection::Kind::SplitWall: return "split-wall";
-    case StructureCorrection::Kind::EditOpening: return "edit-opening";
-    case StructureCorrection::Kind::DeleteMolding: return "delete-molding";
-    }
-    return "?";
+// --- describe: the undo step's name ---
+std::string DeleteWall::describe() const { return "Delete wall " + wall; }
+std::string DeleteOpening::describe() const { return "Delete opening " + opening; }
+std::string DeleteMolding::describe() const { return "Delete molding " + molding; }
+std::string MergeWalls::describe() const { return "Merge walls " + first + " and " + second; }
+std::string SplitWall::describe() const { return "Split wall " + wall + " at " + fmt(atM) + " m"; }
+std::string EditOpening::describe() const {
+    return "Edit opening " + opening + " (" + fmt(u1M - u0M) + " x " + fmt(z1M - z0M) + " m)";
 }
 
-std::string describe(const StructureCorrection& c) {
-    switch (c.kind) {
-    case StructureCorrection::Kind::DeleteWall: return "Delete wall " + c.element;
-    case StructureCorrection::Kind::DeleteOpening: return "Delete opening " + c.element;
-    case StructureCorrection::Kind::MergeWalls: return "Merge walls " + c.element + " and " + c.other;
-    case StructureCorrection::Kind::SplitWall: return "Split wall " + c.element + " at " + fmt(c.splitAtM) + " m";
-    case StructureCorrection::Kind::EditOpening:
-        return "Edit opening " + c.element + " (" + fmt(c.u1 - c.u0) + " x " + fmt(c.z1 - c.z0) + " m)";
-    case StructureCorrection::Kind::DeleteMolding: return "Delete molding " + c.element;
-    }
-    return {};
+// --- apply ---
+Status DeleteWall::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? deleteWall(**s, wall) : Status(s.error());
+}
+Status DeleteOpening::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? deleteOpening(**s, opening) : Status(s.error());
+}
+Status DeleteMolding::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? deleteMolding(**s, molding) : Status(s.error());
+}
+Status MergeWalls::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? mergeWalls(**s, first, second) : Status(s.error());
+}
+Status SplitWall::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? splitWall(**s, wall, atM) : Status(s.error());
+}
+Status EditOpening::apply(Model& m) const {
+    auto s = structureOf(m);
+    return s ? editOpening(**s, *this) : Status(s.error());
 }
 
-Status applyCorrection(model::StructureSection& s, const StructureCorrection& c) {
-    model::StructureSection copy = s;
-    Status st;
-    switch (c.kind) {
-    case StructureCorrection::Kind::DeleteWall: st = deleteWall(copy, c.element); break;
-    case StructureCorrection::Kind::DeleteOpening: st = deleteOpening(copy, c.element); break;
-    case StructureCorrection::Kind::MergeWalls: st = mergeWalls(copy, c.element, c.other); break;
-    case StructureCorrection::Kind::SplitWall: st = splitWall(copy, c.element, c.splitAtM); break;
-    case StructureCorrection::Kind::EditOpening: st = editOpening(copy, c); break;
-    case StructureCorrection::Kind::DeleteMolding: st = deleteMolding(copy, c.element); break;
-    }
-    if (!st) return st;
-    s = std::move(copy);
-    return {};
+// --- JSON: the field names of the project records the GUI has always written ---
+nlohmann::json DeleteWall::toJson() const { return {{"element", wall}}; }
+nlohmann::json DeleteOpening::toJson() const { return {{"element", opening}}; }
+nlohmann::json DeleteMolding::toJson() const { return {{"element", molding}}; }
+nlohmann::json MergeWalls::toJson() const { return {{"element", first}, {"other", second}}; }
+nlohmann::json SplitWall::toJson() const { return {{"element", wall}, {"split_at_m", atM}}; }
+nlohmann::json EditOpening::toJson() const { return {{"element", opening}, {"u_m", {u0M, u1M}}, {"z_m", {z0M, z1M}}}; }
+
+Result<DeleteWall> DeleteWall::fromJson(const nlohmann::json& j) {
+    auto id = idField(j, "element");
+    if (!id) return id.error();
+    return DeleteWall{*id};
+}
+Result<DeleteOpening> DeleteOpening::fromJson(const nlohmann::json& j) {
+    auto id = idField(j, "element");
+    if (!id) return id.error();
+    return DeleteOpening{*id};
+}
+Result<DeleteMolding> DeleteMolding::fromJson(const nlohmann::json& j) {
+    auto id = idField(j, "element");
+    if (!id) return id.error();
+    return DeleteMolding{*id};
+}
+Result<MergeWalls> MergeWalls::fromJson(const nlohmann::json& j) {
+    auto a = idField(j, "element");
+    if (!a) return a.error();
+    auto b = idField(j, "other");
+    if (!b) return b.error();
+    return MergeWalls{*a, *b};
+}
+Result<SplitWall> SplitWall::fromJson(const nlohmann::json& j) {
+    auto id = idField(j, "element");
+    if (!id) return id.error();
+    auto at = numberField(j, "split_at_m");
+    if (!at) return at.error();
+    return SplitWall{*id, *at};
+}
+Result<EditOpening> EditOpening::fromJson(const nlohmann::json& j) {
+    auto id = idField(j, "element");
+    if (!id) return id.error();
+    auto u = rangeField(j, "u_m");
+    if (!u) return u.error();
+    auto z = rangeField(j, "z_m");
+    if (!z) return z.error();
+    return EditOpening{*id, u->first, u->second, z->first, z->second};
 }
 
-Result<model::StructureSection> applyCorrections(model::StructureSection detected, std::span<const StructureCorrection> list) {
-    for (const auto& c : list)
-        if (auto st = applyCorrection(detected, c); !st) return st.error();
-    return detected;
-}
-
-const structure::Wall* findWall(const model::StructureSection& s, const std::string& id) {
+const structure::Wall* findWall(const StructureSection& s, const std::string& id) {
     for (const auto& w : s.walls)
         if (w.id == id) return &w;
     return nullptr;
 }
 
-const structure::Opening* findOpening(const model::StructureSection& s, const std::string& id) {
+const structure::Opening* findOpening(const StructureSection& s, const std::string& id) {
     for (const auto& o : s.openings)
         if (o.id == id) return &o;
     return nullptr;
 }
 
-const structure::Molding* findMolding(const model::StructureSection& s, const std::string& id) {
+const structure::Molding* findMolding(const StructureSection& s, const std::string& id) {
     for (const auto& m : s.moldings)
         if (m.id == id) return &m;
     return nullptr;
@@ -373,4 +450,4 @@ const structure::Molding* findMolding(const model::StructureSection& s, const st
 
 double wallLengthM(const structure::Wall& w) { return (w.end - w.start).norm(); }
 
-} // namespace scantag::widgets
+} // namespace scantag::model
