@@ -1,11 +1,14 @@
 #pragma once
 // scantag-cli subcommands. Each returns the process exit code: 0 success, 1 failure (one line on
 // stderr naming the file and the problem). Usage errors (exit 2) are CLI11's business in main.cpp.
+#include "core/model/Corrections.h"
+#include "core/params/ParameterSet.h"
 #include "core/registration/Registration.h"
 
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,15 +67,22 @@ int runRegister(const RegisterOptions& options, const StageParams& params);
 
 int runInfo(const std::vector<std::string>& files);
 
+// `run` (RunCommand.cpp): every stage by default (import, register when picks are given, detect),
+// or those --stages names. A stage that cannot run prints one line naming it and why, and the
+// others still write model.json. Exit 1 when a stage named by --stages (or by --detect) did not
+// run, or when nothing could be written.
 struct RunOptions {
     std::vector<std::string> scans;
     std::optional<std::string> picks;
     std::optional<std::string> tags;
     std::optional<std::string> project;
+    std::optional<std::string> corrections; // corrections.json replayed onto the detected structure
     std::string outDir;
     RegistrationFlags registration;
-    bool detect = false;               // run the structure stage
+    std::vector<std::string> stages;   // empty: every stage, each where its input is given
+    bool detect = false;               // older spelling of "detect must run"
 };
+inline constexpr const char* kRunStages[] = {"import", "register", "detect"};
 int runPipeline(const RunOptions& options, const StageParams& params);
 
 // `detect SCAN... [--poses poses.json] [--tags tags.csv] --out model.json` (DetectCommand.cpp):
@@ -81,19 +91,38 @@ struct DetectOptions {
     std::vector<std::string> scans;
     std::optional<std::string> poses;
     std::optional<std::string> tags;
+    std::optional<std::string> corrections; // corrections.json replayed onto the detected structure
     std::string out; // model.json; label PNGs go to its folder's structure/
 };
 int runDetect(const DetectOptions& options, const StageParams& params);
 
+// `edit MODEL --apply corrections.json [--out MODEL2]` (EditCommand.cpp): replays the corrections
+// onto model.json's structure, all or nothing, and writes the result (in place without --out).
+struct EditOptions {
+    std::string model;
+    std::string apply;
+    std::optional<std::string> out;
+};
+int runEdit(const EditOptions& options);
+
 // `project info FILE`: a JSON summary (scans, points, element counts, schema version) on stdout.
 int runProjectInfo(const std::string& file);
 
-// The structure stage of `run --detect` and `detect` (DetectStage.cpp): detection on the scans
-// placed by model.scans' poses into model.structure, label PNGs into OUT/structure/. params are
-// the structure set's "NAME=VALUE". Returns 0, or 1 after printing the error.
-int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
-                   const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
-                   const TaskContext& ctx, const std::string& command = "run");
+// A corrections.json as read (empty list: none given).
+struct CorrectionsInput {
+    std::string file;
+    std::vector<model::Correction> list;
+};
+// Reads `file` whole, before any stage runs, so a malformed file costs nothing (DetectStage.cpp).
+Result<CorrectionsInput> readCorrectionsInput(const std::optional<std::string>& file);
+// The structure set with `params` ("NAME=VALUE") assigned; errors name "scantag-cli COMMAND: --param".
+Result<ParameterSet> structureParameterSet(const std::vector<std::string>& params, const std::string& command);
+// The structure stage of `run` and `detect` (DetectStage.cpp): detection on scans already placed,
+// the corrections replayed (all or nothing), into model.structure; label PNGs of the corrected walls
+// into OUT/structure/. On error `model` is unchanged and the message is the line to print.
+Status runDetectStage(std::span<const Scan> scans, const std::vector<rfid::TagRecord>& tags, const ParameterSet& params,
+                      const CorrectionsInput& corrections, const std::string& outDir, model::Model& model, const TaskContext& ctx,
+                      const std::string& command);
 
 // file as model.json records it: relative to dir where possible, else absolute (RunCommand.cpp).
 std::string relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir);

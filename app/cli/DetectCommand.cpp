@@ -1,5 +1,5 @@
 // `scantag-cli detect`: structure detection alone, on scans that are already registered. The
-// work is runDetectStage, the same code `run --detect` uses.
+// work is runDetectStage, the same code `run` uses.
 #include "Commands.h"
 
 #include "core/model/Model.h"
@@ -23,6 +23,11 @@ int runDetect(const DetectOptions& opt, const StageParams& params) {
         printError("scantag-cli detect: --param " + other.front() + ": expected structure.NAME=VALUE");
         return 1;
     }
+    // Parameters and corrections first: a typo in either must not cost an import and a detection.
+    auto set = structureParameterSet(params.of("structure"), "detect");
+    if (!set) { printError(set.error().message); return 1; }
+    auto corrections = readCorrectionsInput(opt.corrections);
+    if (!corrections) { printError(corrections.error().describe()); return 1; }
     auto scans = importScans(opt.scans, "detect", ctx);
     if (!scans) { printError(scans.error().describe()); return 1; }
     if (opt.poses) {
@@ -54,7 +59,10 @@ int runDetect(const DetectOptions& opt, const StageParams& params) {
     const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
     model::Model model;
     for (const auto& s : *scans) model.scans.push_back({s.name, relativeTo(s.sourceFile, dir), s.cloud.size(), s.worldFromScan});
-    if (int rc = runDetectStage(*scans, tags, params.of("structure"), dir.string(), model, ctx, "detect"); rc != 0) return rc;
+    if (auto st = runDetectStage(*scans, tags, *set, *corrections, dir.string(), model, ctx, "detect"); !st) {
+        printError(st.error().message);
+        return 1;
+    }
     if (opt.tags) model.tags = model::TagTableRef{relativeTo(*opt.tags, dir), tags.size()};
     if (auto st = model::writeModelFile(out, model); !st) { printError(st.error().describe()); return 1; }
     std::cout << "wrote " << out.string() << '\n';

@@ -1,6 +1,7 @@
-// `run --detect`: the structure stage of the pipeline, between registration and model.json.
+// The structure stage of `run` and `detect`, between registration and model.json.
 #include "Commands.h"
 
+#include "core/model/Corrections.h"
 #include "core/model/Model.h"
 #include "core/structure/StructureDetector.h"
 #include "core/structure/TopView.h"
@@ -10,28 +11,42 @@
 
 namespace scantag::cli {
 
-int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>& tags,
-                   const std::vector<std::string>& params, const std::string& outDir, model::Model& model,
-                   const TaskContext& ctx, const std::string& command) {
+Result<ParameterSet> structureParameterSet(const std::vector<std::string>& params, const std::string& command) {
     ParameterSet set = structure::structureParameters();
     for (const auto& a : params)
-        if (auto st = set.assign(a); !st) { printError("scantag-cli " + command + ": --param structure." + a + ": " + st.error().message); return 1; }
-    for (std::size_t i = 0; i < scans.size(); ++i)
-        if (model.scans[i].worldFromScan) scans[i].worldFromScan = *model.scans[i].worldFromScan;
-    auto res = structure::detectStructure(scans, set, tags, ctx);
-    if (!res) { printError(res.error().describe()); return 1; }
+        if (auto st = set.assign(a); !st)
+            return makeError(ErrorCode::InvalidArgument, "scantag-cli " + command + ": --param structure." + a + ": " + st.error().message);
+    return set;
+}
+
+Status runDetectStage(std::span<const Scan> scans, const std::vector<rfid::TagRecord>& tags, const ParameterSet& params,
+                      const CorrectionsInput& corrections, const std::string& outDir, model::Model& model, const TaskContext& ctx,
+                      const std::string& command) {
+    auto res = structure::detectStructure(scans, params, tags, ctx);
+    if (!res) return makeError(res.error().code, res.error().describe());
     model::StructureSection section = model::sectionOf(*res);
+    // The corrections split and merge label images, so the walls carry them until the PNGs are written.
+    for (std::size_t i = 0; i < section.walls.size(); ++i) section.walls[i].labels = res->walls[i].labels;
+    model::Model corrected = model;
+    corrected.structure = std::move(section);
+    if (!corrections.list.empty())
+        if (auto st = model::applyCorrections(corrected, corrections.list, corrections.file); !st) return st.error();
+    model::StructureSection& s = *corrected.structure;
     const auto dir = std::filesystem::path(outDir) / "structure";
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) { printError("scantag-cli " + command + ": " + dir.string() + ": cannot create folder: " + ec.message()); return 1; }
-    for (const auto& w : res->walls) {
+    if (ec) return makeError(ErrorCode::IoError, "scantag-cli " + command + ": " + dir.string() + ": cannot create folder: " + ec.message());
+    s.labelImages.clear();
+    for (auto& w : s.walls) {
+        if (w.labels.cells.empty()) continue;
         const auto png = dir / (w.id + "_labels.png");
-        if (auto st = structure::writeLabelImagePng(png, w, res->openings); !st) { printError(st.error().describe()); return 1; }
-        section.labelImages[w.id] = "structure/" + png.filename().string();
+        if (auto st = structure::writeLabelImagePng(png, w, s.openings); !st) return makeError(st.error().code, st.error().describe());
+        s.labelImages[w.id] = "structure/" + png.filename().string();
+        w.labels = {};
     }
-    if (auto st = structure::writeTopViewPng(dir / "topview.png", *res); !st) { printError(st.error().describe()); return 1; }
-    model.structure = std::move(section);
+    // The top view is of what detection saw; the corrections are in model.json.
+    if (auto st = structure::writeTopViewPng(dir / "topview.png", *res); !st) return makeError(st.error().code, st.error().describe());
+    model = std::move(corrected);
     std::size_t matched = 0, unmatched = 0;
     for (const auto& t : res->tags) {
         matched += t.status == "matched";
@@ -45,7 +60,21 @@ int runDetectStage(std::vector<Scan>& scans, const std::vector<rfid::TagRecord>&
                   res->floor.z, res->ceiling.z, res->walls.size(), res->openings.size(), res->moldings.size(), res->columns.size(),
                   matched, unmatched, res->times.totalS());
     std::cout << line;
-    return 0;
+    if (!corrections.list.empty())
+        std::cout << "corrections: " << corrections.list.size() << " applied from " << corrections.file << ": "
+                  << model.structure->walls.size() << " walls, " << model.structure->openings.size() << " openings, "
+                  << model.structure->moldings.size() << " moldings\n";
+    return {};
+}
+
+Result<CorrectionsInput> readCorrectionsInput(const std::optional<std::string>& file) {
+    CorrectionsInput in;
+    if (!file) return in;
+    auto list = model::readCorrectionsFile(*file);
+    if (!list) return list.error();
+    in.file = *file;
+    in.list = std::move(*list);
+    return in;
 }
 
 } // namespace scantag::cli

@@ -8,6 +8,7 @@
 #include "core/registration/RegistrationReport.h"
 #include "core/rfid/TagTableCsv.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -24,10 +25,64 @@ std::string relativeTo(const std::filesystem::path& file, const std::filesystem:
     return rel.generic_string();
 }
 
+namespace {
+
+// Which stages a run does, and which of them it must do (exit 1 when one of those does not run).
+struct StagePlan {
+    std::set<std::string> chosen, required;
+    bool wants(const std::string& s) const { return chosen.count(s) > 0; }
+};
+
+Result<StagePlan> planStages(const RunOptions& opt) {
+    StagePlan plan;
+    for (const auto& s : opt.stages) {
+        if (std::find(std::begin(kRunStages), std::end(kRunStages), s) == std::end(kRunStages)) {
+            std::string all;
+            for (const char* k : kRunStages) all += (all.empty() ? "" : ", ") + std::string(k);
+            return makeError(ErrorCode::InvalidArgument, "scantag-cli run: --stages: unknown stage '" + s + "' (" + all + ")");
+        }
+        plan.chosen.insert(s);
+        plan.required.insert(s);
+    }
+    if (opt.stages.empty())
+        for (const char* k : kRunStages) plan.chosen.insert(k);
+    // Every other stage reads the imported scans.
+    plan.chosen.insert("import");
+    if (opt.detect) {
+        plan.chosen.insert("detect");
+        plan.required.insert("detect");
+    }
+    return plan;
+}
+
+} // namespace
+
 int runPipeline(const RunOptions& opt, const StageParams& params) {
     TaskContext ctx;
     ctx.log = [](LogLevel level, std::string_view msg) {
         if (level >= LogLevel::Warning) std::cerr << msg << '\n';
+    };
+    auto planned = planStages(opt);
+    if (!planned) { printError(planned.error().message); return 1; }
+    const StagePlan& plan = *planned;
+
+    // Usage first, before any stage spends time: the structure set and the corrections belong to detect.
+    const std::vector<std::string> structureParams = params.of("structure");
+    if (!plan.wants("detect") && (!structureParams.empty() || opt.corrections)) {
+        printError(std::string("scantag-cli run: ") + (opt.corrections ? "--corrections" : "--param structure.*") +
+                   ": needs the detect stage (--stages has no detect)");
+        return 1;
+    }
+    auto structureSet = structureParameterSet(structureParams, "run");
+    if (!structureSet) { printError(structureSet.error().message); return 1; }
+    auto corrections = readCorrectionsInput(opt.corrections);
+    if (!corrections) { printError(corrections.error().describe()); return 1; }
+
+    int rc = 0;
+    // One line naming the stage and why it did not run; exit 1 when the run was asked for it.
+    auto notRun = [&](const std::string& stage, const std::string& why, bool failed) {
+        std::cerr << "run: " << stage << ": not run: " << why << '\n';
+        if (failed || plan.required.count(stage)) rc = 1;
     };
 
     auto imported = importScans(opt.scans, "run", ctx);
@@ -41,16 +96,28 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     // Register (from picks, when given).
     std::optional<std::vector<registration::Pick>> picksRead;
     std::optional<registration::RegistrationResult> solved;
-    if (opt.picks) {
+    std::vector<std::string> unregistered(scans.size()); // why scan i has no pose; empty: placed
+    if (!plan.wants("register") && opt.picks) {
+        std::cerr << "run: register: not run: not in --stages; " << *opt.picks << " is not used\n";
+    } else if (plan.wants("register") && !opt.picks) {
+        notRun("register", "no --picks given; each scan keeps its file's own pose", false);
+    } else if (plan.wants("register")) {
         auto picks = registration::readPicksCsv(*opt.picks);
-        if (!picks) { printError(picks.error().describe()); return 1; }
-        picksRead = std::move(*picks);
-        auto reg = runRegistration(scans, *picksRead, opt.registration, params.without("structure"), ctx);
-        if (!reg) { printError(reg.error().describe()); return 1; }
-        for (std::size_t i = 0; i < scans.size(); ++i)
-            if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
-        model.registration = registration::toModelSummary(*reg);
-        solved = std::move(*reg);
+        auto reg = picks ? runRegistration(scans, *picks, opt.registration, params.without("structure"), ctx)
+                         : Result<registration::RegistrationResult>(picks.error());
+        if (!reg) {
+            notRun("register", reg.error().describe(), true);
+            // The reference scan defines the world; the others have no pose.
+            for (std::size_t i = 1; i < scans.size(); ++i) unregistered[i] = "registration did not run";
+        } else {
+            picksRead = std::move(*picks);
+            for (std::size_t i = 0; i < scans.size(); ++i) {
+                if (reg->scans[i].registered) model.scans[i].worldFromScan = reg->scans[i].worldFromScan;
+                else unregistered[i] = reg->scans[i].reason.empty() ? "not registered" : reg->scans[i].reason;
+            }
+            model.registration = registration::toModelSummary(*reg);
+            solved = std::move(*reg);
+        }
     }
 
     std::optional<std::vector<rfid::TagRecord>> tags;
@@ -58,13 +125,28 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
         auto read = rfid::readTagTable(*opt.tags);
         if (!read) { printError(read.error().describe()); return 1; }
         tags = std::move(*read);
-        if (!opt.detect) std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no --detect)\n";
+        if (!plan.wants("detect")) std::cerr << "tags: " << tags->size() << " read from " << *opt.tags << "; none matched (no detect stage)\n";
     }
-    // One --param option for every stage: SET.NAME=VALUE; the "structure" set belongs to --detect.
-    const std::vector<std::string> structureParams = params.of("structure");
-    if (!structureParams.empty() && !opt.detect) { printError("scantag-cli run: --param structure.*: needs --detect"); return 1; }
-    if (opt.detect)
-        if (int rc = runDetectStage(scans, tags ? *tags : std::vector<rfid::TagRecord>{}, structureParams, opt.outDir, model, ctx); rc != 0) return rc;
+    if (plan.wants("detect")) {
+        // An unregistered scan would be merged at the identity pose, on top of the reference: left out.
+        // The placed scans are moved out and back, never copied (each may hold millions of points).
+        std::vector<Scan> placed;
+        std::vector<std::size_t> from;
+        for (std::size_t i = 0; i < scans.size(); ++i) {
+            if (model.scans[i].worldFromScan) scans[i].worldFromScan = *model.scans[i].worldFromScan;
+            if (!unregistered[i].empty()) {
+                std::cerr << "run: detect: scan '" << scans[i].name << "' left out: " << unregistered[i] << '\n';
+                continue;
+            }
+            placed.push_back(std::move(scans[i]));
+            from.push_back(i);
+        }
+        const Status st = placed.empty() ? Status(makeError(ErrorCode::InvalidArgument, "no registered scan"))
+                                         : runDetectStage(placed, tags ? *tags : std::vector<rfid::TagRecord>{}, *structureSet,
+                                                          *corrections, opt.outDir, model, ctx, "run");
+        for (std::size_t k = 0; k < placed.size(); ++k) scans[from[k]] = std::move(placed[k]);
+        if (!st) notRun("detect", st.error().message, true);
+    }
 
     std::error_code ec;
     std::filesystem::create_directories(opt.outDir, ec);
@@ -88,9 +170,11 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     if (model.registration) std::cout << ", registration rms " << model.registration->rmsM * 1000 << " mm";
     std::cout << '\n';
     if (opt.project)
-        return saveRunToProject(*opt.project, scans, picksRead ? &*picksRead : nullptr, solved ? &*solved : nullptr,
-                                tags ? &*tags : nullptr, ctx);
-    return 0;
+        if (int saved = saveRunToProject(*opt.project, scans, picksRead ? &*picksRead : nullptr, solved ? &*solved : nullptr,
+                                         tags ? &*tags : nullptr, ctx);
+            saved != 0)
+            return saved;
+    return rc;
 }
 
 } // namespace scantag::cli

@@ -20,15 +20,20 @@ int main(int argc, char** argv) {
     const std::string structureSet = "structure (docs/formats/model-json.md)";
 
     scantag::cli::RunOptions run;
-    auto* runCmd = app.add_subcommand("run", "Run the pipeline (import, register, ...) and write DIR/model.json");
+    auto* runCmd = app.add_subcommand("run", "Run the pipeline (import, register, detect) and write DIR/model.json");
     runCmd->add_option("scans", run.scans, "Scan files; the first is the reference (UCS)")->required();
     runCmd->add_option("--picks", run.picks, "Target picks CSV (target,scan,x_m,y_m,z_m)");
     runCmd->add_option("--tags", run.tags, "RFID tag table CSV (canonical header)");
     runCmd->add_option("--project", run.project, "Project file to create or update (.stproj)");
     runCmd->add_option("--out", run.outDir, "Output folder")->required();
     scantag::cli::addRegistrationFlags(*runCmd, run.registration);
-    scantag::cli::addStageParams(*runCmd, params, registrationSets + " and, with --detect, " + structureSet);
-    runCmd->add_flag("--detect", run.detect, "Detect floor, ceiling, walls, openings and columns (refined by --tags)");
+    scantag::cli::addStageParams(*runCmd, params, registrationSets + " and " + structureSet);
+    runCmd->add_option("--stages", run.stages,
+                       "Stages to run, comma-separated: import, register (needs --picks), detect (refined by --tags). "
+                       "Default: every stage whose input is given")
+        ->delimiter(',');
+    runCmd->add_option("--corrections", run.corrections, "corrections.json to replay onto the detected structure (docs/formats/corrections.md)");
+    runCmd->add_flag("--detect", run.detect, "The detect stage must run (it runs by default; kept for older scripts)");
 
     scantag::cli::RegisterOptions reg;
     auto* regCmd = app.add_subcommand("register", "Register scans from target picks; write poses.json (and a report)");
@@ -44,8 +49,15 @@ int main(int argc, char** argv) {
     detCmd->add_option("scans", det.scans, "Scan files")->required();
     detCmd->add_option("--poses", det.poses, "poses.json from `register --out` (default: each file's own pose)");
     detCmd->add_option("--tags", det.tags, "RFID tag table CSV (canonical header): refines the elements");
+    detCmd->add_option("--corrections", det.corrections, "corrections.json to replay onto the detected structure (docs/formats/corrections.md)");
     detCmd->add_option("--out", det.out, "model.json to write; wall label PNGs go to structure/ beside it")->required();
     scantag::cli::addStageParams(*detCmd, params, structureSet);
+
+    scantag::cli::EditOptions edit;
+    auto* editCmd = app.add_subcommand("edit", "Replay corrections onto a model.json's structure (all or nothing)");
+    editCmd->add_option("model", edit.model, "model.json, or a folder holding one")->required();
+    editCmd->add_option("--apply", edit.apply, "corrections.json (schema scantag.corrections/1, docs/formats/corrections.md)")->required();
+    editCmd->add_option("--out", edit.out, "model.json to write (default: the input, replaced atomically)");
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc|import
 
@@ -73,6 +85,7 @@ int main(int argc, char** argv) {
         if (*runCmd) return scantag::cli::runPipeline(run, params);
         if (*regCmd) return scantag::cli::runRegister(reg, params);
         if (*detCmd) return scantag::cli::runDetect(det, params);
+        if (*editCmd) return scantag::cli::runEdit(edit);
         if (*projectInfo) return scantag::cli::runProjectInfo(projectFile);
         if (scantag::cli::tagsChosen(*tagsCmd)) return scantag::cli::runTags(*tagsCmd);
     } catch (const std::bad_alloc&) {

@@ -48,3 +48,13 @@ if(SCANTAG_BUILD_GUI)
     LIBS scantag::gui_app scantag::plugins scantag::widgets scantag_resources Qt6::Test nlohmann_json::nlohmann_json)
   add_dependencies(test_gui_structure scantag-cli scantag-sim)
 endif()
+
+# --- scantag-cli edit --apply corrections.json (h16) ---
+scantag_add_test(NAME test_cli_corrections LABEL core SOURCES test_cli_corrections.cpp RunProcess.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_corrections scantag-cli)
+
+# --- scantag-cli run --stages, unregistered scans, --corrections (h16) ---
+scantag_add_test(NAME test_cli_stages LABEL core SOURCES test_cli_stages.cpp RunProcess.cpp
+  LIBS scantag::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_stages scantag-cli scantag-sim)

@@ -109,7 +109,8 @@ TEST(CliRun, WritesModelJsonHoldingTheScans) {
     const auto out = kTmp / "run_out";
     fs::remove_all(out);
     const auto file = kData / "ptx/pdal/multiple-and-transform.ptx";
-    auto r = runProcess(kCli, {"run", file.string(), "--out", out.string()});
+    // Import alone: detection fails on this scan (no room in it), which test_cli_structure covers.
+    auto r = runProcess(kCli, {"run", file.string(), "--stages", "import", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out / "model.json");
     auto j = nlohmann::json::parse(in);
@@ -223,7 +224,8 @@ TEST(CliRun, TagsAreCopiedNextToModelJsonAndListedInIt) {
           << "30340242201D8840009EFC02, table ,,,,0.75,,1.2,,,,,,,,,,,,\n";
     }
     const auto out = dir / "out";
-    auto r = runProcess(kCli, {"run", scan.string(), "--tags", input.string(), "--out", out.string()});
+    // Three points hold no room: the tag copy is the import stage's business alone.
+    auto r = runProcess(kCli, {"run", scan.string(), "--tags", input.string(), "--stages", "import", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto m = model::readModelFile(out);
     ASSERT_TRUE(m.ok()) << m.error().message;
@@ -238,14 +240,14 @@ TEST(CliRun, TagsAreCopiedNextToModelJsonAndListedInIt) {
     EXPECT_EQ((*copied)[0].epc, "30340242201d8840009efc01");
 
     // The input may be the output folder's own tags.csv (as the sample project does).
-    r = runProcess(kCli, {"run", scan.string(), "--tags", (out / "tags.csv").string(), "--out", out.string()});
+    r = runProcess(kCli, {"run", scan.string(), "--tags", (out / "tags.csv").string(), "--stages", "import", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto again = rfid::readTagTable(out / "tags.csv");
     ASSERT_TRUE(again.ok()) << again.error().message;
     EXPECT_EQ(*again, *original);
 
     // Without --tags, no entry.
-    r = runProcess(kCli, {"run", scan.string(), "--out", (dir / "out2").string()});
+    r = runProcess(kCli, {"run", scan.string(), "--stages", "import", "--out", (dir / "out2").string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto plain = model::readModelFile(dir / "out2");
     ASSERT_TRUE(plain.ok());

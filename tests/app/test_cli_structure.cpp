@@ -76,9 +76,10 @@ TEST(CliDetect, BadParameterIsOneLineNamingIt) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("voxel_size_m"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    auto n = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--param", "structure.voxel_size_m=0.03", "--out", (kTmp / "bad").string()});
+    auto n = runProcess(kCli, {"run", (d / "scan_00.ply").string(), "--stages", "import", "--param", "structure.voxel_size_m=0.03",
+                               "--out", (kTmp / "bad").string()});
     EXPECT_EQ(n.exitCode, 1);
-    EXPECT_NE(n.err.find("--detect"), std::string::npos) << n.err;
+    EXPECT_NE(n.err.find("needs the detect stage"), std::string::npos) << n.err;
 }
 
 // `detect` is the structure stage alone: scans placed by `register --out poses.json` must give the

@@ -8,6 +8,8 @@
 #include "RunProcess.h"
 
 #include "app/gui/MainWindow.h"
+#include "core/model/Corrections.h"
+#include "core/model/Model.h"
 #include "core/model/StructureJson.h"
 #include "core/project/ProjectStore.h"
 #include "widgets/panels/OccupancyImageView.h"
@@ -33,6 +35,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -428,4 +431,62 @@ TEST_F(GuiStructure, SessionPartRoundTripThroughAProjectFile) {
     copy.loadFrom({});
     EXPECT_FALSE(copy.hasStructure());
     while (stack()->canUndo() && !structure()->corrections().empty()) stack()->undo();
+}
+
+// The corrections an operator makes in the panel, as the project stores them, replayed by
+// `scantag-cli edit` onto the same model.json: the CLI writes the structure the panel shows, and
+// undo still gives the loaded structure back step by step.
+TEST_F(GuiStructure, CorrectionsReplayedByTheCliGiveWhatThePanelShows) {
+    namespace m = scantag::model;
+    const fs::path modelFile = kProject / "model.json";
+    auto read = m::readModelFile(modelFile);
+    ASSERT_TRUE(read && read->structure);
+    panel()->loadFromModel(*read->structure, modelFile);
+    const std::string loaded = jsonWithoutImagePaths(structure()->current());
+    const int steps0 = stack()->index();
+    const m::StructureSection s = structure()->current();
+    // A door widened (its architrave follows, the skirting is cleared from the new frame), a wall
+    // without openings split in the middle, a molding deleted: each through the panel.
+    const scantag::structure::Opening* door = nullptr;
+    for (const auto& o : s.openings)
+        if (o.kind == scantag::structure::OpeningKind::Door && o.u0 > 0.3) door = &o;
+    ASSERT_NE(door, nullptr);
+    panel()->selectElement(QString::fromStdString(door->id));
+    ASSERT_TRUE(panel()->setSelectedOpeningRect(door->u0 - 0.15, door->u1, door->z0, door->z1 - 0.03));
+    std::string plain;
+    for (const auto& wall : s.walls)
+        if (std::none_of(s.openings.begin(), s.openings.end(), [&](const auto& o) { return o.wall == wall.id; })) plain = wall.id;
+    ASSERT_FALSE(plain.empty());
+    panel()->selectElement(QString::fromStdString(plain));
+    ASSERT_TRUE(panel()->splitSelectedWall(0.5 * w::wallLengthM(*w::findWall(s, plain))));
+    ASSERT_FALSE(s.moldings.empty());
+    panel()->selectElement(QString::fromStdString(s.moldings.front().id));
+    ASSERT_TRUE(panel()->deleteSelected());
+    ASSERT_EQ(structure()->corrections().size(), 3u);
+    const std::string shown = jsonWithoutImagePaths(structure()->current());
+    ASSERT_NE(shown, loaded);
+
+    scantag::project::ProjectContent content;
+    structure()->saveTo(content);
+    std::vector<m::Correction> stored;
+    for (const auto& r : content.corrections) {
+        auto c = m::fromRecord(r.type, r.json);
+        ASSERT_TRUE(c) << c.error().message;
+        stored.push_back(*c);
+    }
+    EXPECT_EQ(stored, structure()->corrections());
+    const fs::path fix = kTmp / "replay" / "corrections.json";
+    fs::create_directories(fix.parent_path());
+    std::ofstream(fix) << m::toCorrectionsJson(stored);
+    const fs::path out = kTmp / "replay" / "model.json";
+    auto r = scantag::testing::runProcess(std::string(SCANTAG_BIN_DIR) + "/scantag-cli",
+                                          {"edit", modelFile.string(), "--apply", fix.string(), "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto replayed = m::readModelFile(out);
+    ASSERT_TRUE(replayed && replayed->structure) << r.err;
+    EXPECT_EQ(jsonWithoutImagePaths(*replayed->structure), shown);
+
+    for (int i = 0; i < 3; ++i) stack()->undo();
+    EXPECT_EQ(stack()->index(), steps0);
+    EXPECT_EQ(jsonWithoutImagePaths(structure()->current()), loaded);
 }
