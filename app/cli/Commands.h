@@ -113,7 +113,8 @@ struct CorrectionsInput {
     std::string file;
     std::vector<model::Correction> list;
 };
-// Reads `file` whole, before any stage runs, so a malformed file costs nothing (DetectStage.cpp).
+// Reads `file` whole, before any stage runs, so a malformed file costs nothing (DetectStage.cpp):
+// a corrections.json, or a project (.stproj) whose corrections table the GUI wrote.
 Result<CorrectionsInput> readCorrectionsInput(const std::optional<std::string>& file);
 // The structure set with `params` ("NAME=VALUE") assigned; errors name "scantag-cli COMMAND: --param".
 Result<ParameterSet> structureParameterSet(const std::vector<std::string>& params, const std::string& command);

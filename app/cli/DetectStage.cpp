@@ -3,9 +3,11 @@
 
 #include "core/model/Corrections.h"
 #include "core/model/Model.h"
+#include "core/project/ProjectStore.h"
 #include "core/structure/StructureDetector.h"
 #include "core/structure/TopView.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -67,10 +69,33 @@ Status runDetectStage(std::span<const Scan> scans, const std::vector<rfid::TagRe
     return {};
 }
 
+namespace {
+
+// The corrections a project stores (the GUI's undo steps, in id order). Records of types no
+// operation has belong to parts this build does not know and are left out; a record of a known
+// type that does not parse refuses the file, as a bad corrections.json entry does.
+Result<std::vector<model::Correction>> readProjectCorrections(const std::string& file) {
+    auto store = project::ProjectStore::open(file, project::Access::ReadOnly);
+    if (!store) return store.error();
+    auto records = (*store)->corrections();
+    if (!records) return records.error();
+    std::sort(records->begin(), records->end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+    std::vector<model::Correction> list;
+    for (const auto& r : *records) {
+        if (model::partOfType(r.type).empty()) continue;
+        auto c = model::fromRecord(r.type, r.json);
+        if (!c) return makeError(ErrorCode::MalformedFile, file + ": correction record " + std::to_string(r.id) + ": " + c.error().message);
+        list.push_back(std::move(*c));
+    }
+    return list;
+}
+
+} // namespace
+
 Result<CorrectionsInput> readCorrectionsInput(const std::optional<std::string>& file) {
     CorrectionsInput in;
     if (!file) return in;
-    auto list = model::readCorrectionsFile(*file);
+    auto list = std::filesystem::path(*file).extension() == ".stproj" ? readProjectCorrections(*file) : model::readCorrectionsFile(*file);
     if (!list) return list.error();
     in.file = *file;
     in.list = std::move(*list);

@@ -53,8 +53,9 @@ int runEdit(const EditOptions& opt) {
                    " entries could not be read, and rewriting the file would lose them (first: " + m.problems.front().message + ")");
         return 1;
     }
-    auto list = model::readCorrectionsFile(opt.apply);
-    if (!list) { printError(list.error().describe()); return 1; }
+    auto input = readCorrectionsInput(opt.apply);
+    if (!input) { printError(input.error().describe()); return 1; }
+    const std::vector<model::Correction>* list = &input->list;
     if (!list->empty() && !m.structure) {
         printError("scantag-cli edit: " + in.string() + ": no structure section to correct (run `scantag-cli detect` first)");
         return 1;

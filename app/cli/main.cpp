@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     scantag::cli::EditOptions edit;
     auto* editCmd = app.add_subcommand("edit", "Replay corrections onto a model.json's structure (all or nothing)");
     editCmd->add_option("model", edit.model, "model.json, or a folder holding one")->required();
-    editCmd->add_option("--apply", edit.apply, "corrections.json (schema scantag.corrections/1, docs/formats/corrections.md)")->required();
+    editCmd->add_option("--apply", edit.apply, "corrections.json (schema scantag.corrections/1, docs/formats/corrections.md), or a project (.stproj) whose corrections the GUI saved")->required();
     editCmd->add_option("--out", edit.out, "model.json to write (default: the input, replaced atomically)");
 
     const auto tagsCmd = scantag::cli::addTagsCommand(app); // tags encode|decode|epc|import

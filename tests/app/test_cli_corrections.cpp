@@ -9,6 +9,7 @@
 #include "core/model/Corrections.h"
 #include "core/model/Model.h"
 #include "core/model/StructureJson.h"
+#include "core/project/ProjectStore.h"
 
 #include <nlohmann/json.hpp>
 
@@ -150,4 +151,33 @@ TEST(CliEdit, ABadOrMalformedFileIsRefusedWholeAndModelJsonIsKept) {
     r = runProcess(kCli, {"edit", in.string(), "--apply", (kTmp / "bad" / "none.json").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("none.json: no such file"), std::string::npos) << r.err;
+}
+
+// The corrections the GUI saved in a project replay from the project itself: records of other parts
+// are left out, and a record that does not parse refuses the project, naming the record.
+TEST(CliEdit, AppliesTheCorrectionsAProjectStores) {
+    const fs::path in = writeRoom("project");
+    scantag::project::ProjectContent content;
+    std::int64_t id = 1;
+    content.corrections.push_back({id++, 0, "accept-object", R"({"object":"T1"})"}); // a later part's record
+    for (const auto& c : fixes()) content.corrections.push_back({id++, 0, std::string(m::typeOf(c)), m::recordJson(c)});
+    const fs::path project = kTmp / "project" / "site.stproj";
+    ASSERT_TRUE(scantag::project::saveProject(project, content));
+    const fs::path fix = kTmp / "project" / "fix.json";
+    writeText(fix, m::toCorrectionsJson(fixes()));
+    const fs::path a = kTmp / "project" / "a" / "model.json", b = kTmp / "project" / "b" / "model.json";
+    auto r = runProcess(kCli, {"edit", in.string(), "--apply", project.string(), "--out", a.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("4 corrections from"), std::string::npos) << r.out;
+    r = runProcess(kCli, {"edit", in.string(), "--apply", fix.string(), "--out", b.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(structureOf(a), structureOf(b));
+
+    content.corrections.push_back({id, 0, "split-wall", R"({"element":"W1"})"});
+    const fs::path broken = kTmp / "project" / "broken.stproj";
+    ASSERT_TRUE(scantag::project::saveProject(broken, content));
+    r = runProcess(kCli, {"edit", in.string(), "--apply", broken.string(), "--out", (kTmp / "project" / "c" / "model.json").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("broken.stproj: correction record " + std::to_string(id) + ": split-wall: split_at_m"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(kTmp / "project" / "c"));
 }

@@ -485,6 +485,17 @@ TEST_F(GuiStructure, CorrectionsReplayedByTheCliGiveWhatThePanelShows) {
     auto replayed = m::readModelFile(out);
     ASSERT_TRUE(replayed && replayed->structure) << r.err;
     EXPECT_EQ(jsonWithoutImagePaths(*replayed->structure), shown);
+    // Straight from the project file the GUI saves, too.
+    const fs::path project = kTmp / "replay" / "site.stproj";
+    fs::remove(project);
+    ASSERT_TRUE(scantag::project::saveProject(project, content));
+    const fs::path out2 = kTmp / "replay" / "from-project" / "model.json";
+    r = scantag::testing::runProcess(std::string(SCANTAG_BIN_DIR) + "/scantag-cli",
+                                     {"edit", modelFile.string(), "--apply", project.string(), "--out", out2.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto fromProject = m::readModelFile(out2);
+    ASSERT_TRUE(fromProject && fromProject->structure) << r.err;
+    EXPECT_EQ(jsonWithoutImagePaths(*fromProject->structure), shown);
 
     for (int i = 0; i < 3; ++i) stack()->undo();
     EXPECT_EQ(stack()->index(), steps0);
