@@ -129,22 +129,18 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     }
     if (plan.wants("detect")) {
         // An unregistered scan would be merged at the identity pose, on top of the reference: left out.
-        // The placed scans are moved out and back, never copied (each may hold millions of points).
+        // Only then are the others copied into a vector of their own (each may hold millions of points).
         std::vector<Scan> placed;
-        std::vector<std::size_t> from;
+        const bool leftOut = std::any_of(unregistered.begin(), unregistered.end(), [](const auto& why) { return !why.empty(); });
         for (std::size_t i = 0; i < scans.size(); ++i) {
             if (model.scans[i].worldFromScan) scans[i].worldFromScan = *model.scans[i].worldFromScan;
-            if (!unregistered[i].empty()) {
-                std::cerr << "run: detect: scan '" << scans[i].name << "' left out: " << unregistered[i] << '\n';
-                continue;
-            }
-            placed.push_back(std::move(scans[i]));
-            from.push_back(i);
+            if (!unregistered[i].empty()) std::cerr << "run: detect: scan '" << scans[i].name << "' left out: " << unregistered[i] << '\n';
+            else if (leftOut) placed.push_back(scans[i]);
         }
-        const Status st = placed.empty() ? Status(makeError(ErrorCode::InvalidArgument, "no registered scan"))
-                                         : runDetectStage(placed, tags ? *tags : std::vector<rfid::TagRecord>{}, *structureSet,
-                                                          *corrections, opt.outDir, model, ctx, "run");
-        for (std::size_t k = 0; k < placed.size(); ++k) scans[from[k]] = std::move(placed[k]);
+        const std::span<const Scan> input = leftOut ? std::span<const Scan>(placed) : std::span<const Scan>(scans);
+        const Status st = input.empty() ? Status(makeError(ErrorCode::InvalidArgument, "no registered scan"))
+                                        : runDetectStage(input, tags ? *tags : std::vector<rfid::TagRecord>{}, *structureSet,
+                                                         *corrections, opt.outDir, model, ctx, "run");
         if (!st) notRun("detect", st.error().message, true);
     }
 
