@@ -145,7 +145,7 @@ Result<std::vector<Correction>> parseCorrectionsJson(std::string_view text, std:
     json doc;
     try {
         doc = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse_error, and out_of_range for a number such as 1e400
         return malformed(subject, std::string("not JSON: ") + e.what());
     }
     if (!doc.is_object()) return malformed(subject, "expected a JSON object with \"schema\" and \"corrections\"");

@@ -182,3 +182,23 @@ TEST(Corrections, AMalformedFileIsRefusedWholeNamingTheEntry) {
     EXPECT_EQ(*read, oneOfEach());
     std::filesystem::remove_all(dir);
 }
+
+TEST(Corrections, TheFormatSampleParsesAndRoundTrips) {
+    auto list = model::readCorrectionsFile(std::filesystem::path(SCANTAG_SOURCE_DIR) / "docs/formats/samples/corrections_sample.json");
+    ASSERT_TRUE(list.ok()) << list.error().describe();
+    ASSERT_EQ(list->size(), 4u);
+    EXPECT_EQ(model::typeOf((*list)[1]), "split-wall");
+    auto back = model::parseCorrectionsJson(model::toCorrectionsJson(*list), "again.json");
+    ASSERT_TRUE(back.ok()) << back.error().describe();
+    EXPECT_EQ(model::toCorrectionsJson(*back), model::toCorrectionsJson(*list));
+}
+
+// Found by fuzz_corrections: a number beyond double's range threw the parser's out_of_range, which
+// nothing caught, so replaying such a file ended the program.
+TEST(Corrections, ANumberBeyondDoublesRangeIsAnErrorNotACrash) {
+    auto r = model::parseCorrectionsJson(
+        R"({"schema":"scantag.corrections/1","corrections":[{"op":"split-wall","element":"W1","split_at_m":1e400}]})", "huge.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::MalformedFile);
+    EXPECT_NE(r.error().message.find("huge.json"), std::string::npos) << r.error().message;
+}
