@@ -31,6 +31,7 @@ set(fuzz_reader_csv_SAMPLES reader_export_sample.csv user_memory_log_sample.csv)
 set(fuzz_project_SEEDS) # builds its own template project; inputs are patches to it
 
 set(fuzz_riglog_SAMPLES rig_rotating_sample.csv rig_trolley_sample.csv)
+set(fuzz_corrections_SAMPLES corrections_sample.json)
 # model.json, poses.json, picks, robot inputs, parameter JSON and detection scenes start from their
 # stored corpora alone (written from the formats' documents and the simulator's output).
 
@@ -41,6 +42,9 @@ foreach(src ${fuzz_sources})
   target_link_libraries(${name} PRIVATE scantag::core)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  if(name STREQUAL "fuzz_corrections")
+    target_compile_definitions(${name} PRIVATE SCANTAG_FUZZ_SAMPLE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/data/sample_model.json")
+  endif()
   # The first corpus folder is where libFuzzer writes what it finds; the stored one stays as it is.
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   # One archive per target keeps thousands of small inputs out of the tree (1.2 MB for all).
