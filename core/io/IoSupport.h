@@ -1,6 +1,9 @@
 #pragma once
-// Private to core/io: whole-file reading, crash-safe writing, number formatting and the error
-// vocabulary shared by the PLY and PTX readers and writers.
+// Private to core/io: memory-mapped reading and the helpers the readers and writers share. The
+// file and number helpers everyone needs are public in core/base (FileIO.h, NumberText.h); io's
+// own code names them through io::detail, as it always has.
+#include "core/base/FileIO.h"
+#include "core/base/NumberText.h"
 #include "core/base/Result.h"
 #include "core/io/ScanIO.h"
 
@@ -14,18 +17,17 @@
 
 namespace scantag::io::detail {
 
-// A file's bytes, read with one fread into a buffer sized from the file size.
-struct FileBytes {
-    std::unique_ptr<char[]> data;
-    std::size_t size = 0;
-    std::string_view view() const { return {data.get(), size}; }
-};
+using scantag::appendFixed;
+using scantag::appendInt;
+using scantag::appendShortest;
+using scantag::checkReadableFile;
+using scantag::FileBytes;
+using scantag::fileError;
+using scantag::OutputFile;
+using scantag::readWholeFile;
+using scantag::writeWholeFile;
 
-// NotFound when the path does not exist, IoError when it is a directory or the OS refuses the read.
-// `reader` names the caller, e.g. "PLY reader".
-Result<FileBytes> readWholeFile(const std::filesystem::path& file, std::string_view reader);
-
-// A file's bytes for one parse, mapped read-only where the OS allows (else read whole, as above).
+// A file's bytes for one parse, mapped read-only where the OS allows (else read whole, as readWholeFile does).
 // Mapping instead of copying saves the copy and, above all, a fresh buffer the size of the file:
 // first-touching new memory is the dominant cost of loading in our VMs (docs/benchmarks.md).
 // releaseBefore() lets the parser's progress drop pages it has passed from the resident set; it
@@ -64,13 +66,6 @@ private:
     std::size_t released_ = 0;
     FileBytes fallback_;
 };
-// The same checks without reading: NotFound (the message holds the full path), IoError.
-Status checkReadableFile(const std::filesystem::path& file, std::string_view reader);
-
-// "PLY reader: room.ply: byte 120: <what>" (position may be empty).
-Error fileError(ErrorCode code, std::string_view reader, const std::filesystem::path& file, std::string_view position,
-                std::string_view what);
-
 // Parsers over bytes already in memory, so readScanFile reads a file only once.
 Result<ReadOutcome> parsePly(std::string_view bytes, const std::filesystem::path& file, const TaskContext& ctx);
 Result<ReadOutcome> parsePtx(std::string_view bytes, const std::filesystem::path& file, const TaskContext& ctx);
@@ -85,38 +80,6 @@ Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& first);
 // With slotToPoint, entry i - from receives the new index of point i when it stays (the others are
 // left as they are). Returns how many left. For readers that decode point i into slot i.
 std::size_t dropNonFinitePoints(Cloud& cloud, std::size_t from, std::int32_t* slotToPoint = nullptr);
-
-// Shortest text that parses back to exactly the same value (std::to_chars, locale-free).
-void appendShortest(std::string& out, double v);
-void appendShortest(std::string& out, float v);
-void appendFixed(std::string& out, double v, int decimals);
-void appendInt(std::string& out, long long v);
-
-// Writes to "<file>.partial" and renames it over `file` on commit(), so a failed or cancelled
-// write never leaves a half-written file under the real name. Not copyable.
-class OutputFile {
-public:
-    static Result<std::unique_ptr<OutputFile>> open(const std::filesystem::path& file, std::string_view writer);
-    ~OutputFile();
-    OutputFile(const OutputFile&) = delete;
-    OutputFile& operator=(const OutputFile&) = delete;
-
-    // Callers append here and call flushIfLarge() now and then.
-    std::string buffer;
-    Status flushIfLarge();
-    Status commit();
-
-private:
-    OutputFile(std::filesystem::path file, std::filesystem::path temp, std::FILE* f, std::string_view writer);
-    Status flush();
-    std::filesystem::path file_, temp_;
-    std::FILE* f_ = nullptr;
-    std::string writer_;
-    bool committed_ = false;
-};
-
-// The whole of `bytes` as `file`, through an OutputFile (all or nothing).
-Status writeWholeFile(const std::filesystem::path& file, std::string_view bytes, std::string_view writer);
 
 // How many points between progress reports and cancel checks.
 inline constexpr std::size_t kProgressStride = 65536;

@@ -1,5 +1,6 @@
 #include "core/model/Model.h"
 
+#include "core/base/FileIO.h"
 #include "core/geometry/Scan.h"
 #include "core/model/StructureJson.h"
 
@@ -203,18 +204,7 @@ Result<Model> readModelFile(const fs::path& path) {
 }
 
 Status writeModelFile(const fs::path& file, const Model& model) {
-    const fs::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return makeError(ErrorCode::IoError, "model.json writer: " + tmp.string() + ": cannot create");
-        out << toJson(model);
-        out.flush();
-        if (!out) return makeError(ErrorCode::IoError, "model.json writer: " + tmp.string() + ": write failed");
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) return makeError(ErrorCode::IoError, "model.json writer: " + file.string() + ": " + ec.message());
-    return {};
+    return writeWholeFile(file, toJson(model), "model.json writer");
 }
 
 } // namespace scantag::model

@@ -83,7 +83,8 @@ std::filesystem::path modelFileFor(const std::filesystem::path& path);
 // A file named in model.json as a usable path: absolute as is, relative against model.json's folder.
 std::filesystem::path resolveModelPath(const std::filesystem::path& modelFile, const std::string& file);
 std::filesystem::path resolveScanFile(const std::filesystem::path& modelFile, const ScanEntry& entry);
-// Atomic: writes FILE.tmp then renames, so a crash never leaves a half-written model.json.
+// Atomic (core/base OutputFile: FILE.partial, then a rename), so a crash never leaves a
+// half-written model.json. Errors: IoError naming the file.
 Status writeModelFile(const std::filesystem::path& file, const Model& model);
 
 } // namespace scantag::model

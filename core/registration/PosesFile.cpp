@@ -1,7 +1,7 @@
 #include "core/registration/PosesFile.h"
 
+#include "core/base/FileIO.h"
 #include "core/geometry/Scan.h"
-#include "core/io/IoSupport.h"
 
 #include <nlohmann/json.hpp>
 
@@ -54,7 +54,7 @@ Result<std::vector<PoseEntry>> parsePosesJson(const std::string& text, const std
 }
 
 Result<std::vector<PoseEntry>> readPosesJson(const std::filesystem::path& file) {
-    auto bytes = io::detail::readWholeFile(file, "poses");
+    auto bytes = readWholeFile(file, "poses");
     if (!bytes) return bytes.error();
     return parsePosesJson(std::string(bytes->view()), file.string());
 }

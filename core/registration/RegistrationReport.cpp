@@ -1,6 +1,7 @@
 #include "core/registration/RegistrationReport.h"
 
-#include "core/io/IoSupport.h"
+#include "core/base/FileIO.h"
+#include "core/base/NumberText.h"
 #include "core/view/RobustBounds.h"
 
 #include <nlohmann/json.hpp>
@@ -21,7 +22,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 std::string num(double v, int decimals) {
     if (!std::isfinite(v)) return "";
     std::string s;
-    io::detail::appendFixed(s, v, decimals);
+    appendFixed(s, v, decimals);
     return s;
 }
 
@@ -183,7 +184,7 @@ model::RegistrationSummary toModelSummary(const RegistrationResult& r) {
 }
 
 Status writeTextFile(const std::filesystem::path& file, const std::string& text, const std::string& writer) {
-    return io::detail::writeWholeFile(file, text, writer);
+    return writeWholeFile(file, text, writer);
 }
 
 Status writeRegistrationReport(const std::filesystem::path& dir, const std::vector<Scan>& scans, const RegistrationResult& r,
@@ -197,7 +198,7 @@ Status writeRegistrationReport(const std::filesystem::path& dir, const std::vect
     if (auto st = writeTextFile(dir / "residuals.csv", residualsCsv(scans, r), w); !st) return st;
     auto png = renderTopViewPng(scans, r);
     if (png) {
-        if (auto st = io::detail::writeWholeFile(dir / "topview.png", {reinterpret_cast<const char*>(png->data()), png->size()}, w); !st) return st;
+        if (auto st = writeWholeFile(dir / "topview.png", {reinterpret_cast<const char*>(png->data()), png->size()}, w); !st) return st;
     }
     ctx.report(0.5);
 

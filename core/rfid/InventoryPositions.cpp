@@ -1,6 +1,6 @@
 #include "core/rfid/InventoryPositions.h"
 
-#include "core/io/IoSupport.h"
+#include "core/base/FileIO.h"
 #include "core/rfid/CsvCells.h"
 
 #include <algorithm>
@@ -67,7 +67,7 @@ Error cellError(const std::string& where, std::size_t line, std::size_t col, std
 }
 
 Result<std::string> readText(const std::filesystem::path& file, std::string_view who) {
-    auto bytes = io::detail::readWholeFile(file, who);
+    auto bytes = readWholeFile(file, who);
     if (!bytes) return bytes.error();
     return std::string(bytes->view());
 }

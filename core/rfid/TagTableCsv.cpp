@@ -1,5 +1,6 @@
 #include "core/rfid/TagTableCsv.h"
 
+#include "core/base/FileIO.h"
 #include "core/rfid/CsvCells.h"
 
 #include <fstream>
@@ -174,12 +175,7 @@ Result<std::string> formatTagTable(std::span<const TagRecord> tags) {
 Status writeTagTable(const std::filesystem::path& file, std::span<const TagRecord> tags) {
     auto text = formatTagTable(tags);
     if (!text) return text.error();
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) return makeError(ErrorCode::IoError, "tag table writer: " + file.string() + ": cannot create");
-    out << *text;
-    out.flush();
-    if (!out) return makeError(ErrorCode::IoError, "tag table writer: " + file.string() + ": write failed");
-    return {};
+    return writeWholeFile(file, *text, "tag table writer");
 }
 
 } // namespace scantag::rfid

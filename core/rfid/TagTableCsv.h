@@ -26,6 +26,7 @@ Result<std::vector<TagRecord>> readTagTable(const std::filesystem::path& file);
 
 // Fails (naming the row and column) if a record does not validate or has no EPC.
 Result<std::string> formatTagTable(std::span<const TagRecord> tags);
+// Atomic (FILE.partial, then a rename). Errors: as formatTagTable, IoError naming the file.
 Status writeTagTable(const std::filesystem::path& file, std::span<const TagRecord> tags);
 
 } // namespace scantag::rfid

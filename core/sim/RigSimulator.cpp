@@ -1,5 +1,6 @@
 #include "core/sim/RigSimulator.h"
 
+#include "core/base/FileIO.h"
 #include "core/geometry/Pose2DTrack.h"
 #include "core/sim/RayCaster.h"
 #include "core/sim/SimRandom.h"
@@ -7,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 namespace scantag::sim {
 
@@ -245,12 +245,7 @@ Result<RigLog> simulateTrolleyLog(const SceneSpec& scene, const TrolleyRigOption
 }
 
 Status writeRigLog(const std::filesystem::path& file, const RigLog& log) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) return makeError(ErrorCode::IoError, "rig simulator: " + file.string() + ": cannot open for writing");
-    out << log.text;
-    out.close();
-    if (!out) return makeError(ErrorCode::IoError, "rig simulator: " + file.string() + ": write failed");
-    return {};
+    return writeWholeFile(file, log.text, "rig simulator");
 }
 
 } // namespace scantag::sim

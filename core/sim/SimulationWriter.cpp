@@ -1,22 +1,15 @@
 #include "core/sim/SimulationOutputs.h"
 
+#include "core/base/FileIO.h"
 #include "core/io/ScanIO.h"
 
-#include <fstream>
 #include <system_error>
 
 namespace scantag::sim {
 
 namespace {
 
-Status writeText(const std::filesystem::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) return makeError(ErrorCode::IoError, "simulator: " + file.string() + ": cannot open for writing");
-    out << text;
-    out.close();
-    if (!out) return makeError(ErrorCode::IoError, "simulator: " + file.string() + ": write failed");
-    return {};
-}
+Status writeText(const std::filesystem::path& file, const std::string& text) { return writeWholeFile(file, text, "simulator"); }
 
 } // namespace
 

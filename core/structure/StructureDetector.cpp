@@ -1,6 +1,6 @@
 #include "core/structure/StructureDetector.h"
 
-#include "core/io/IoSupport.h"
+#include "core/base/FileIO.h"
 #include "core/structure/Parallel.h"
 #include "core/structure/Stages.h"
 
@@ -165,7 +165,7 @@ Status writeLabelImagePng(const std::filesystem::path& file, const Wall& wall, s
     }
     std::vector<uchar> png;
     if (!cv::imencode(".png", m, png)) return makeError(ErrorCode::Internal, "structure: PNG encoding failed for " + file.string());
-    return io::detail::writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure label image");
+    return writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure label image");
 }
 
 } // namespace scantag::structure

@@ -1,6 +1,6 @@
 #include "core/structure/TopView.h"
 
-#include "core/io/IoSupport.h"
+#include "core/base/FileIO.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -75,7 +75,7 @@ Status writeTopViewPng(const std::filesystem::path& file, const StructureResult&
     cv::putText(img, "1 m", {20, h - 28}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     std::vector<uchar> png;
     if (!cv::imencode(".png", img, png)) return makeError(ErrorCode::Internal, "structure: PNG encoding failed for " + file.string());
-    return io::detail::writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure top view");
+    return writeWholeFile(file, {reinterpret_cast<const char*>(png.data()), png.size()}, "structure top view");
 }
 
 } // namespace scantag::structure

@@ -101,7 +101,7 @@ TEST(ModelJson, WriteIsAtomicAndReadable) {
     model::Model m;
     m.scans.push_back({"a", "a.ply", 5, Eigen::Isometry3d::Identity()});
     ASSERT_TRUE(model::writeModelFile(file, m).ok());
-    EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+    EXPECT_FALSE(std::filesystem::exists(file.string() + ".partial"));
     auto back = model::readModelFile(file);
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back->scans[0].points, 5u);
