@@ -2,6 +2,7 @@
 // Importer: one scan-file format. Every format, built in or third-party, reaches the application as
 // an Importer, and an ImporterRegistry picks one per file by confidence. Importers are stateless
 // and reentrant: one instance serves several threads at once.
+#include "core/base/FormatInfo.h"
 #include "core/base/Result.h"
 #include "core/io/ScanIO.h"
 #include "core/params/ParameterSet.h"
@@ -16,12 +17,9 @@
 
 namespace scantag::io {
 
-struct FormatInfo {
-    std::string id;                      // stable machine name, e.g. "ply"
-    std::string name;                    // for people, e.g. "Stanford PLY"
-    std::string version;                 // of the importer
-    std::vector<std::string> extensions; // lower case, without dot, e.g. {"ply"}
-};
+using scantag::extensionConfidence;
+using scantag::FormatInfo;
+using scantag::lowerExtension;
 
 class Importer {
 public:
@@ -69,10 +67,5 @@ private:
     ParseFn parse_;
     ParameterSet params_;
 };
-
-// Lower-case extension without the dot ("" when none).
-std::string lowerExtension(const std::filesystem::path& file);
-// 0.5 when the file's extension is one of info.extensions, else 0: the usual base confidence.
-double extensionConfidence(const FormatInfo& info, const std::filesystem::path& file);
 
 } // namespace scantag::io

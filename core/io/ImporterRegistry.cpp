@@ -32,30 +32,6 @@ std::string printable(std::string_view b) {
 
 } // namespace
 
-Status ImporterRegistry::add(std::unique_ptr<Importer> importer) {
-    if (!importer) return makeError(ErrorCode::InvalidArgument, "importers: null importer");
-    if (find(importer->info().id))
-        return makeError(ErrorCode::InvalidArgument, "importers: a second importer with id '" + importer->info().id + "'");
-    importers_.push_back(std::move(importer));
-    return {};
-}
-
-const Importer* ImporterRegistry::find(const std::string& id) const {
-    for (const auto& i : importers_)
-        if (i->info().id == id) return i.get();
-    return nullptr;
-}
-
-const Importer* ImporterRegistry::choose(const fs::path& file, std::string_view head) const {
-    const Importer* best = nullptr;
-    double bestScore = 0;
-    for (const auto& i : importers_) {
-        const double c = i->confidence(file, head);
-        if (c > bestScore) { best = i.get(); bestScore = c; }
-    }
-    return best;
-}
-
 Result<ReadOutcome> ImporterRegistry::finish(Result<ReadOutcome> r, const fs::path& file) const {
     if (!r) return r;
     for (Scan& s : r->scans) {
@@ -67,19 +43,17 @@ Result<ReadOutcome> ImporterRegistry::finish(Result<ReadOutcome> r, const fs::pa
 }
 
 namespace {
-Error unsupported(const fs::path& file, std::string_view head, const std::vector<std::unique_ptr<Importer>>& all) {
-    std::string known;
-    for (const auto& i : all) known += (known.empty() ? "" : ", ") + i->info().name;
+Error unsupported(const fs::path& file, std::string_view head, const ImporterRegistry& registry) {
     return detail::fileError(ErrorCode::UnsupportedFormat, kScanImport, file, {},
                              "unrecognised format (extension '" + file.extension().string() + "', first bytes '" +
-                                 printable(head) + "'; supported: " + (known.empty() ? "none loaded" : known) + ")");
+                                 printable(head) + "'; supported: " + registry.knownNames() + ")");
 }
 } // namespace
 
 Result<ReadOutcome> ImporterRegistry::readBytes(std::string_view bytes, const fs::path& file, const TaskContext& ctx,
                                                 const ParameterSet* params) const {
     const Importer* imp = choose(file, bytes.substr(0, kHeadBytes));
-    if (!imp) return unsupported(file, bytes, importers_);
+    if (!imp) return unsupported(file, bytes, *this);
     const ParameterSet defaults = imp->parameters();
     return finish(imp->parse(bytes, file, params ? *params : defaults, ctx), file);
 }
@@ -92,20 +66,9 @@ Result<ReadOutcome> ImporterRegistry::readFile(const fs::path& file, const TaskC
     head.resize(std::fread(head.data(), 1, head.size(), f));
     std::fclose(f);
     const Importer* imp = choose(file, head);
-    if (!imp) return unsupported(file, head, importers_);
+    if (!imp) return unsupported(file, head, *this);
     const ParameterSet defaults = imp->parameters();
     return finish(imp->read(file, params ? *params : defaults, ctx), file);
-}
-
-std::string ImporterRegistry::fileDialogFilter() const {
-    std::string all, each;
-    for (const auto& i : importers_) {
-        std::string globs;
-        for (const auto& e : i->info().extensions) globs += (globs.empty() ? "*." : " *.") + e;
-        all += (all.empty() ? "" : " ") + globs;
-        each += ";;" + i->info().name + " (" + globs + ")";
-    }
-    return "All scans (" + all + ")" + each + ";;All files (*)";
 }
 
 } // namespace scantag::io
