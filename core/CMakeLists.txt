@@ -148,10 +148,15 @@ set(core_project_sources
   project/SourceChecksum.cpp
   project/Sqlite.cpp
 )
+# --- export: the Exporter interface and the built-in exporters ---
+set(core_export_sources
+  export/ExporterRegistry.cpp
+  export/BuiltinExporters.cpp
+)
 
 add_library(scantag_core STATIC
   ${core_base_sources} ${core_geometry_sources} ${core_params_sources} ${core_view_sources} ${core_io_sources} ${core_rfid_sources} ${core_sim_sources}
-  ${core_structure_sources} ${core_model_sources} ${core_registration_sources} ${core_project_sources})
+  ${core_structure_sources} ${core_model_sources} ${core_registration_sources} ${core_project_sources} ${core_export_sources})
 add_library(scantag::core ALIAS scantag_core)
 target_include_directories(scantag_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(scantag_core PUBLIC cxx_std_20)

@@ -22,6 +22,18 @@ scantag_add_importer_plugin(KIND tag-read-importer ID rfid-user-memory-log CLASS
 scantag_add_importer_plugin(KIND tag-read-importer ID rfid-llrp CLASS LlrpTagReadPlugin
                             NAME "LLRP capture" VERSION 1.0 EXTENSIONS bin llrp)
 
+# Built-in exporters (exports::Exporter), one plugin each; the registration report writes a folder.
+scantag_add_exporter_plugin(ID model-json CLASS ModelJsonExporterPlugin NAME "model.json" VERSION 1.0 EXTENSIONS json)
+scantag_add_exporter_plugin(ID ply CLASS PlyExporterPlugin NAME "PLY" VERSION 1.0 EXTENSIONS ply)
+scantag_add_exporter_plugin(ID tag-csv CLASS TagCsvExporterPlugin NAME "Tag table (CSV)" VERSION 1.0 EXTENSIONS csv)
+scantag_add_exporter_plugin(ID registration-report CLASS RegistrationReportExporterPlugin
+                            NAME "Registration report" VERSION 1.0)
+scantag_add_exporter_plugin(ID registration-poses CLASS RegistrationPosesExporterPlugin
+                            NAME "Registered poses (poses.json)" VERSION 1.0 EXTENSIONS json)
+# Exporters in a plugin folder of their own: the one source file and this one line are the plugin.
+scantag_add_exporter_plugin(ID points-xyz CLASS XyzExporterPlugin NAME "XYZ points" VERSION 1.0 EXTENSIONS xyz
+                            SOURCES points-xyz/XyzExporter.cpp)
+
 # scantag_plugins: links every static plugin and imports them (Q_IMPORT_PLUGIN), so an
 # executable linking it finds them through QPluginLoader::staticPlugins().
 get_property(classes GLOBAL PROPERTY SCANTAG_STATIC_PLUGINS)

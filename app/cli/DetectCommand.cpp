@@ -5,6 +5,7 @@
 #include "core/model/Model.h"
 #include "core/registration/PosesFile.h"
 #include "core/rfid/TagTableCsv.h"
+#include "plugins/sdk/PluginHost.h"
 
 #include <iostream>
 #include <map>
@@ -64,7 +65,10 @@ int runDetect(const DetectOptions& opt, const StageParams& params) {
         return 1;
     }
     if (opt.tags) model.tags = model::TagTableRef{relativeTo(*opt.tags, dir), tags.size()};
-    if (auto st = model::writeModelFile(out, model); !st) { printError(st.error().describe()); return 1; }
+    if (auto st = plugins::applicationExporters().write("model-json", {.model = &model}, out, ctx); !st) {
+        printError(st.error().describe());
+        return 1;
+    }
     std::cout << "wrote " << out.string() << '\n';
     return 0;
 }

@@ -73,7 +73,10 @@ Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>
     for (const auto& s : res->scans)
         if (!s.registered && !s.reason.empty()) std::cerr << s.reason << '\n';
     if (f.reportDir)
-        if (auto st = registration::writeRegistrationReport(*f.reportDir, scans, *res, ctx); !st) return st.error();
+        if (auto st = plugins::applicationExporters().write("registration-report", {.scans = &scans, .registration = &*res},
+                                                            *f.reportDir, ctx);
+            !st)
+            return st.error();
     return res;
 }
 
@@ -118,7 +121,7 @@ int runRegister(const RegisterOptions& opt, const StageParams& params) {
     auto res = runRegistration(*scans, *picks, opt.flags, params.assignments, ctx);
     if (!res) { printError(res.error().describe()); return 1; }
     if (opt.out)
-        if (auto st = registration::writeTextFile(*opt.out, registration::posesJson(*res), "scantag-cli register"); !st) {
+        if (auto st = plugins::applicationExporters().write("registration-poses", {.registration = &*res}, *opt.out, ctx); !st) {
             printError(st.error().describe());
             return 1;
         }

@@ -2,7 +2,6 @@
 #include "ProjectCommand.h"
 
 #include "plugins/sdk/PluginHost.h"
-#include "core/io/IoSupport.h"
 #include "core/model/Model.h"
 #include "core/registration/Registration.h"
 #include "core/registration/RegistrationReport.h"
@@ -150,16 +149,17 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     if (tags) {
         // The canonical text, written atomically: the input may be this very file (the sample does that).
         const auto tagFile = std::filesystem::path(opt.outDir) / "tags.csv";
-        auto text = rfid::formatTagTable(*tags);
-        if (!text) { printError(text.error().describe()); return 1; }
-        auto file = io::detail::OutputFile::open(tagFile, "scantag-cli run");
-        if (!file) { printError(file.error().describe()); return 1; }
-        (*file)->buffer = std::move(*text);
-        if (auto st = (*file)->commit(); !st) { printError(st.error().describe()); return 1; }
+        if (auto st = plugins::applicationExporters().write("tag-csv", {.tags = &*tags}, tagFile, ctx); !st) {
+            printError(st.error().describe());
+            return 1;
+        }
         model.tags = model::TagTableRef{"tags.csv", tags->size()};
     }
     const auto out = std::filesystem::path(opt.outDir) / "model.json";
-    if (auto st = model::writeModelFile(out, model); !st) { printError(st.error().describe()); return 1; }
+    if (auto st = plugins::applicationExporters().write("model-json", {.model = &model}, out, ctx); !st) {
+        printError(st.error().describe());
+        return 1;
+    }
     std::size_t points = 0;
     for (const auto& s : scans) points += s.cloud.size();
     std::cout << "wrote " << out.string() << ": " << scans.size() << " scans, " << points << " points";

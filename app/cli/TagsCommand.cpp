@@ -171,7 +171,7 @@ int runImport(const TagsCommand& c) {
         printError(who + imported.error().message);
         return 1;
     }
-    if (auto st = rfid::writeTagTable(c.out, imported->tags); !st) {
+    if (auto st = plugins::applicationExporters().write("tag-csv", {.tags = &imported->tags}, c.out); !st) {
         printError(who + st.error().message);
         return 1;
     }

@@ -1,7 +1,6 @@
 #include "plugins/sdk/PluginHost.h"
 
-#include "plugins/sdk/ImporterPlugin.h"
-#include "plugins/sdk/TagReadImporterPlugin.h"
+#include "plugins/sdk/PluginInterfaces.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -18,15 +17,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What differs between the plugin kinds: the IID, the noun in messages, and whether the metadata
+// must list extensions (an exporter may write a folder).
+struct Kind {
+    const char* iid;
+    const char* item;
+    bool needsExtensions;
+};
+constexpr Kind kImporter{ScanTagImporterPlugin_iid, "importer", true};
+constexpr Kind kTagReadImporter{ScanTagTagReadImporterPlugin_iid, "tag-read importer", true};
+constexpr Kind kExporter{ScanTagExporterPlugin_iid, "exporter", false};
+
 // The metadata contract, checked on the JSON alone so a bad plugin's code never runs.
-// Both plugin kinds share the folders; each loader leaves the other's plugins alone.
+// All plugin kinds share the folders; each loader leaves the others' plugins alone.
 bool isScanTagIid(const QString& iid) {
-    return iid == QStringLiteral(ScanTagImporterPlugin_iid) || iid == QStringLiteral(ScanTagTagReadImporterPlugin_iid);
+    for (const Kind& k : {kImporter, kTagReadImporter, kExporter})
+        if (iid == QLatin1String(k.iid)) return true;
+    return false;
 }
 
-bool readMetadata(const QJsonObject& full, const char* iid, PluginRecord& out, std::string& why) {
-    if (full.value("IID").toString() != QLatin1String(iid)) {
-        why = "not a ScanTag importer plugin (IID '" + full.value("IID").toString().toStdString() + "')";
+bool readMetadata(const QJsonObject& full, const Kind& kind, PluginRecord& out, std::string& why) {
+    if (full.value("IID").toString() != QLatin1String(kind.iid)) {
+        why = std::string("not a ScanTag ") + kind.item + " plugin (IID '" + full.value("IID").toString().toStdString() + "')";
         return false;
     }
     const QJsonObject md = full.value("MetaData").toObject();
@@ -37,7 +49,7 @@ bool readMetadata(const QJsonObject& full, const char* iid, PluginRecord& out, s
         }
     }
     const QJsonArray exts = md.value("extensions").toArray();
-    if (exts.isEmpty()) {
+    if (kind.needsExtensions ? exts.isEmpty() : !md.value("extensions").isArray()) {
         why = "metadata lists no \"extensions\"";
         return false;
     }
@@ -56,26 +68,26 @@ bool readMetadata(const QJsonObject& full, const char* iid, PluginRecord& out, s
 }
 
 template <class Plugin, class Registry>
-void adopt(QObject* instance, const PluginRecord& rec, Registry& registry, PluginScan& scan) {
+void adopt(QObject* instance, const Kind& kind, const PluginRecord& rec, Registry& registry, PluginScan& scan) {
     auto* plugin = qobject_cast<Plugin*>(instance);
     if (!plugin) {
-        scan.refused.push_back(rec.origin + ": does not implement the importer interface");
+        scan.refused.push_back(rec.origin + ": does not implement the " + kind.item + " interface");
         return;
     }
-    auto importers = plugin->createImporters();
-    if (importers.empty()) {
-        scan.refused.push_back(rec.origin + ": created no importer");
+    auto entries = plugin->create();
+    if (entries.empty()) {
+        scan.refused.push_back(rec.origin + ": created no " + kind.item);
         return;
     }
-    for (auto& imp : importers) {
-        if (!imp || imp->info().id != rec.id) {
-            scan.refused.push_back(rec.origin + ": importer id '" + (imp ? imp->info().id : std::string("null")) +
+    for (auto& e : entries) {
+        if (!e || e->info().id != rec.id) {
+            scan.refused.push_back(rec.origin + ": " + kind.item + " id '" + (e ? e->info().id : std::string("null")) +
                                    "' differs from the metadata id '" + rec.id + "'");
             return;
         }
     }
-    for (auto& imp : importers) {
-        if (auto st = registry.add(std::move(imp)); !st) {
+    for (auto& e : entries) {
+        if (auto st = registry.add(std::move(e)); !st) {
             scan.refused.push_back(rec.origin + ": " + st.error().message);
             return;
         }
@@ -107,18 +119,19 @@ std::vector<fs::path> defaultPluginFolders() {
 namespace {
 
 template <class Plugin, class Registry>
-PluginScan loadPlugins(const char* iid, Registry& registry, const std::vector<fs::path>& folders) {
+PluginScan loadPlugins(const Kind& kind, Registry& registry, const std::vector<fs::path>& folders) {
+    const char* iid = kind.iid;
     PluginScan scan;
     for (const QStaticPlugin& sp : QPluginLoader::staticPlugins()) {
         PluginRecord rec;
         rec.origin = "static plugin " + sp.metaData().value("className").toString().toStdString();
         std::string why;
         if (sp.metaData().value("IID").toString() != QLatin1String(iid)) continue; // someone else's
-        if (!readMetadata(sp.metaData(), iid, rec, why)) {
+        if (!readMetadata(sp.metaData(), kind, rec, why)) {
             scan.refused.push_back(rec.origin + ": " + why);
             continue;
         }
-        adopt<Plugin>(sp.instance(), rec, registry, scan);
+        adopt<Plugin>(sp.instance(), kind, rec, registry, scan);
     }
     for (const fs::path& folder : folders) {
         QDir dir(QString::fromStdString(folder.string()));
@@ -137,8 +150,8 @@ PluginScan loadPlugins(const char* iid, Registry& registry, const std::vector<fs
                 continue;
             }
             const QString mdIid = md.value("IID").toString();
-            if (mdIid != QLatin1String(iid) && isScanTagIid(mdIid)) continue; // the other kind's loader takes it
-            if (!readMetadata(md, iid, rec, why)) {
+            if (mdIid != QLatin1String(iid) && isScanTagIid(mdIid)) continue; // another kind's loader takes it
+            if (!readMetadata(md, kind, rec, why)) {
                 scan.refused.push_back(rec.origin + ": " + why);
                 continue;
             }
@@ -147,38 +160,47 @@ PluginScan loadPlugins(const char* iid, Registry& registry, const std::vector<fs
                 scan.refused.push_back(rec.origin + ": cannot load: " + loader.errorString().toStdString());
                 continue;
             }
-            adopt<Plugin>(instance, rec, registry, scan);
+            adopt<Plugin>(instance, kind, rec, registry, scan);
         }
     }
     return scan;
 }
 
+// One registry per kind for the whole application, filled on first use (thread-safe).
+template <class Plugin, class Registry>
+const Registry& applicationRegistry(const Kind& kind, PluginScan* scanOut) {
+    static Registry registry;
+    static PluginScan scan;
+    static std::once_flag once;
+    std::call_once(once, [&kind] { scan = loadPlugins<Plugin>(kind, registry, defaultPluginFolders()); });
+    if (scanOut) *scanOut = scan;
+    return registry;
+}
+
 } // namespace
 
 PluginScan loadImporterPlugins(io::ImporterRegistry& registry, const std::vector<fs::path>& folders) {
-    return loadPlugins<ImporterPlugin>(ScanTagImporterPlugin_iid, registry, folders);
+    return loadPlugins<ImporterPlugin>(kImporter, registry, folders);
 }
 
 PluginScan loadTagReadImporterPlugins(rfid::TagReadImporterRegistry& registry, const std::vector<fs::path>& folders) {
-    return loadPlugins<TagReadImporterPlugin>(ScanTagTagReadImporterPlugin_iid, registry, folders);
+    return loadPlugins<TagReadImporterPlugin>(kTagReadImporter, registry, folders);
 }
 
-const io::ImporterRegistry& applicationImporters(PluginScan* scanOut) {
-    static io::ImporterRegistry registry;
-    static PluginScan scan;
-    static std::once_flag once;
-    std::call_once(once, [] { scan = loadImporterPlugins(registry, defaultPluginFolders()); });
-    if (scanOut) *scanOut = scan;
-    return registry;
+PluginScan loadExporterPlugins(exports::ExporterRegistry& registry, const std::vector<fs::path>& folders) {
+    return loadPlugins<ExporterPlugin>(kExporter, registry, folders);
 }
 
-const rfid::TagReadImporterRegistry& applicationTagReadImporters(PluginScan* scanOut) {
-    static rfid::TagReadImporterRegistry registry;
-    static PluginScan scan;
-    static std::once_flag once;
-    std::call_once(once, [] { scan = loadTagReadImporterPlugins(registry, defaultPluginFolders()); });
-    if (scanOut) *scanOut = scan;
-    return registry;
+const io::ImporterRegistry& applicationImporters(PluginScan* scan) {
+    return applicationRegistry<ImporterPlugin, io::ImporterRegistry>(kImporter, scan);
+}
+
+const rfid::TagReadImporterRegistry& applicationTagReadImporters(PluginScan* scan) {
+    return applicationRegistry<TagReadImporterPlugin, rfid::TagReadImporterRegistry>(kTagReadImporter, scan);
+}
+
+const exports::ExporterRegistry& applicationExporters(PluginScan* scan) {
+    return applicationRegistry<ExporterPlugin, exports::ExporterRegistry>(kExporter, scan);
 }
 
 } // namespace scantag::plugins

@@ -1,9 +1,11 @@
 #pragma once
-// PluginHost: finds importer plugins (scan importers, and RFID tag-read importers, each kind with
-// its own IID and registry) (the static ones linked into the executable, then shared ones
-// in the plugin folders), checks each one's metadata before instantiating it, and fills an
-// ImporterRegistry. A refused plugin is reported with the reason and never loaded further.
-// Call from one thread; the filled registry is then read-only and reentrant.
+// PluginHost: finds plugins of the three kinds (scan importers, RFID tag-read importers,
+// exporters; each kind with its own IID and registry, see PluginInterfaces.h): the static ones
+// linked into the executable, then shared ones in the plugin folders. It checks each one's
+// metadata before instantiating it and fills the kind's Registry. A refused plugin is reported
+// with the reason and never loaded further. Call a load...() from one thread; the filled registry
+// is then read-only and reentrant.
+#include "core/export/ExporterRegistry.h"
 #include "core/io/ImporterRegistry.h"
 #include "core/rfid/TagReadImporter.h"
 
@@ -40,5 +42,10 @@ const io::ImporterRegistry& applicationImporters(PluginScan* scan = nullptr);
 PluginScan loadTagReadImporterPlugins(rfid::TagReadImporterRegistry& registry,
                                       const std::vector<std::filesystem::path>& folders);
 const rfid::TagReadImporterRegistry& applicationTagReadImporters(PluginScan* scan = nullptr);
+
+// The same for exporter plugins (IID org.scantag.ExporterPlugin/1): model.json, PLY, the tag
+// table, the registration report and poses, and any exporter a plugin adds.
+PluginScan loadExporterPlugins(exports::ExporterRegistry& registry, const std::vector<std::filesystem::path>& folders);
+const exports::ExporterRegistry& applicationExporters(PluginScan* scan = nullptr);
 
 } // namespace scantag::plugins

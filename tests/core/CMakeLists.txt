@@ -4,6 +4,9 @@ scantag_add_test(NAME test_core_base LABEL core
 scantag_add_test(NAME test_core_pipeline LABEL core
   SOURCES test_registration.cpp test_model.cpp
   LIBS scantag::core)
+scantag_add_test(NAME test_core_export LABEL core
+  SOURCES test_export.cpp
+  LIBS scantag::core)
 
 scantag_add_test(NAME test_core_view LABEL core
   SOURCES test_view_colouring.cpp test_view_lod.cpp test_view_pick.cpp test_view_camera.cpp

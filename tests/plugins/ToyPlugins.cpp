@@ -3,7 +3,7 @@
 //  - TOY_BAD_METADATA: metadata without extensions; it must be refused before instantiation;
 //  - TOY_WRONG_ID: its importer's id differs from its metadata's id.
 // The refused kinds abort() in their constructor, so the test dies if the host ever builds them.
-#include "plugins/sdk/ImporterPlugin.h"
+#include "plugins/sdk/PluginInterfaces.h"
 
 #include <QObject>
 
@@ -49,7 +49,7 @@ public:
         std::abort(); // refused metadata: the host must never get this far
 #endif
     }
-    std::vector<std::unique_ptr<scantag::io::Importer>> createImporters() const override {
+    std::vector<std::unique_ptr<scantag::io::Importer>> create() const override {
         scantag::io::FormatInfo info{TOY_IMPORTER_ID, "Toy", "0.1", {"toy"}};
         std::vector<std::unique_ptr<scantag::io::Importer>> out;
         out.push_back(std::make_unique<scantag::io::FunctionImporter>(

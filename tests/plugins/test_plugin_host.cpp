@@ -1,5 +1,5 @@
 // The plugin host: static built-ins load, shared plugins are checked on their metadata before they
-// are instantiated, and everything reads through the one registry.
+// are instantiated, and everything reads (or writes) through the one registry of its kind.
 #include "plugins/sdk/PluginHost.h"
 
 #include <gtest/gtest.h>
@@ -104,4 +104,56 @@ TEST(PluginHost, TagReadImportersAreStaticPluginsOfTheirOwnKind) {
     ASSERT_NE(used, nullptr);
     EXPECT_EQ(used->info().id, "rfid-llrp");
     EXPECT_EQ(log->reads.size(), 45u);
+}
+
+TEST(PluginHost, ExportersAreStaticPluginsOfTheirOwnKind) {
+    exports::ExporterRegistry reg;
+    // The shared folder holds scan-importer test plugins: the exporter loader must leave them alone.
+    auto scan = plugins::loadExporterPlugins(reg, {fs::path(SCANTAG_TEST_PLUGIN_DIR)});
+    for (const auto& r : scan.refused) EXPECT_EQ(r.find("libtoy_good"), std::string::npos) << r;
+    std::vector<std::string> ids;
+    for (const auto& rec : scan.loaded) ids.push_back(rec.id);
+    std::sort(ids.begin(), ids.end());
+    EXPECT_EQ(ids, (std::vector<std::string>{"model-json", "ply", "points-xyz", "registration-poses",
+                                             "registration-report", "tag-csv"}));
+    // The report writes a folder: an exporter's metadata may list no extensions.
+    ASSERT_NE(reg.find("registration-report"), nullptr);
+    EXPECT_TRUE(reg.find("registration-report")->info().extensions.empty());
+    EXPECT_EQ(reg.forFile("cloud.xyz"), reg.find("points-xyz"));
+    // An importer and an exporter share the id "ply" without meeting: separate kinds, separate registries.
+    EXPECT_NE(plugins::applicationImporters().find("ply"), nullptr);
+    EXPECT_EQ(plugins::applicationImporters().find("points-xyz"), nullptr);
+}
+
+TEST(PluginHost, XyzExporterRoundTripsThroughTheAsciiImporter) {
+    std::vector<Scan> scans(1);
+    scans[0].name = "room";
+    for (int i = 0; i < 1000; ++i) {
+        scans[0].cloud.positions.emplace_back(0.001f * float(i), -2.5f + 0.01f * float(i % 17), 1.25f);
+        scans[0].cloud.intensity.push_back(float(i % 100) / 100.0f);
+    }
+    const fs::path file = fs::path(SCANTAG_TEST_TMP) / "exported_room.xyz";
+    auto st = plugins::applicationExporters().write("points-xyz", {.scans = &scans}, file);
+    ASSERT_TRUE(st.ok()) << st.error().describe();
+    EXPECT_FALSE(fs::exists(file.string() + ".partial"));
+
+    auto back = plugins::applicationImporters().readFile(file);
+    ASSERT_TRUE(back.ok()) << back.error().describe();
+    EXPECT_EQ(back->format, "xyz");
+    ASSERT_EQ(back->scans.size(), 1u);
+    const Cloud& c = back->scans[0].cloud;
+    ASSERT_EQ(c.size(), scans[0].cloud.size());
+    ASSERT_TRUE(c.hasIntensity());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        ASSERT_LT((c.pointD(i) - scans[0].cloud.pointD(i)).norm(), 1e-6) << "point " << i;
+        ASSERT_NEAR(c.intensity[i], scans[0].cloud.intensity[i], 1e-6) << "point " << i;
+    }
+
+    // Two scans are not one XYZ file: refused, naming the exporter and the file, nothing written.
+    scans.push_back(scans[0]);
+    const fs::path two = fs::path(SCANTAG_TEST_TMP) / "two_scans.xyz";
+    auto refused = plugins::applicationExporters().write("points-xyz", {.scans = &scans}, two);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().message, "XYZ points exporter: two_scans.xyz: nothing to export: needs exactly one scan");
+    EXPECT_FALSE(fs::exists(two));
 }
