@@ -86,3 +86,14 @@ scantag_add_test(NAME test_core_structure LABEL core
 
 # --- corrections (h16): structure corrections as operations on the model, corrections.json ---
 scantag_add_test(NAME test_core_corrections LABEL core SOURCES test_model_corrections.cpp LIBS scantag::core)
+
+# --- layers: every include of core/, widgets/, app/, plugins/ against docs/layers.txt ---
+# The second test runs the same check on a tree with six planted violations, so the check itself
+# is shown to fail when it must.
+add_test(NAME test_layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${PROJECT_SOURCE_DIR}/docs/layers.txt
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+add_test(NAME test_layers_catches_plants
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture -DLAYERS=${PROJECT_SOURCE_DIR}/docs/layers.txt
+          -DEXPECT_VIOLATIONS=6 -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(test_layers test_layers_catches_plants PROPERTIES LABELS core)

@@ -1,0 +1,2 @@
+// Planted: base includes io, a layer above it.
+#include "core/io/ImporterRegistry.h"

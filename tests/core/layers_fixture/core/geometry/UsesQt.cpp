@@ -1,0 +1,2 @@
+// Planted: Qt in core.
+#include <QObject>

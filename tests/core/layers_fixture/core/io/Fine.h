@@ -1,0 +1,2 @@
+// Clean: downward include.
+#include "core/params/ParameterSet.h"

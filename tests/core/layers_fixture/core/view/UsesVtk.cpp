@@ -1,0 +1,2 @@
+// Planted: VTK in core.
+#include <vtkRenderer.h>

@@ -1,0 +1,2 @@
+// Planted: a plugin including widgets.
+#include "widgets/view/PointCloudView.h"
