@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
 
     std::vector<std::string> infoFiles;
     auto* info = app.add_subcommand("info", "Print a JSON summary of scan files, one object per line");
-    info->add_option("files", infoFiles, "Scan files (PLY, PTX)")->required();
+    info->add_option("files", infoFiles,
+                     "Scan files (any format an importer reads: PLY, PTX, E57, LAS, PCD, PTS/XYZ/TXT/CSV, rig logs)")
+        ->required();
 
     scantag::cli::StageParams params; // --param SET.NAME=VALUE of every subcommand that runs stages
     const std::string registrationSets = "target_fit, network_adjustment, target_qa, icp (docs/formats/registration-report.md)";

@@ -1,7 +1,8 @@
 #pragma once
-// Reading and writing scan files. Until the import issue turns readers into plugins, this is the
-// one entry point: it picks the reader from the extension and the file's first bytes.
-// All functions are reentrant. Errors name the reader, the file and the position of the problem.
+// The PLY and PTX readers and writers, and ReadOutcome. The application reads scans through
+// io::ImporterRegistry (core/io/ImporterRegistry.h, filled with every format by the plugin host);
+// readScanFile/readScanBytes below are that registry with the built-in importers, for tools and
+// tests. All functions are reentrant. Errors name the reader, the file and the position of the problem.
 #include "core/base/Result.h"
 #include "core/geometry/Scan.h"
 #include "core/tasks/TaskContext.h"
@@ -18,7 +19,8 @@ struct ReadOutcome {
     std::vector<Scan> scans;
 };
 
-// Reads any supported scan file (PLY, PTX for now). Every returned Scan has sourceFile = file and
+// Reads any scan file a built-in importer reads (PLY, PTX, E57, LAS, PCD, ASCII points, rig logs;
+// see builtinImporters()). Every returned Scan has sourceFile = file and
 // a cloud that passes validate(). NotFound for a missing path, IoError for a directory or a refused
 // read, UnsupportedFormat for an unknown extension without PLY magic, MalformedFile for broken
 // content, Cancelled when ctx.stop is requested (checked every ~64k points).

@@ -1,6 +1,6 @@
 #pragma once
 // PointCloudView: the 3D view of the project's scans, drawn with VTK inside a native child window
-// (our own bridge: Debian's VTK Qt module is built for Qt5, see docs/stack-notes).
+// (our own bridge: Debian's VTK Qt module is built for Qt5, see docs/architecture.md, "Qt6 and VTK").
 //
 // Contract:
 // - GUI thread only. The view shares the scans it is given (read-only) and keeps them alive.
