@@ -2,6 +2,7 @@
 // replayed onto a model.json, by the same core code the GUI's undo steps call.
 #include "Commands.h"
 
+#include "core/base/FileIO.h"
 #include "core/model/Corrections.h"
 #include "core/model/Model.h"
 
@@ -27,17 +28,7 @@ Status writeText(const fs::path& file, const std::string& text) {
     std::error_code ec;
     if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
     if (ec) return makeError(ErrorCode::IoError, "scantag-cli edit: " + file.parent_path().string() + ": cannot create folder: " + ec.message());
-    const fs::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return makeError(ErrorCode::IoError, "scantag-cli edit: " + tmp.string() + ": cannot create");
-        out << text;
-        out.flush();
-        if (!out) return makeError(ErrorCode::IoError, "scantag-cli edit: " + tmp.string() + ": write failed");
-    }
-    fs::rename(tmp, file, ec);
-    if (ec) return makeError(ErrorCode::IoError, "scantag-cli edit: " + file.string() + ": " + ec.message());
-    return {};
+    return writeWholeFile(file, text, "scantag-cli edit"); // atomic: FILE.partial, then a rename
 }
 
 } // namespace
