@@ -4,6 +4,9 @@ scantag_add_test(NAME test_core_base LABEL core
 scantag_add_test(NAME test_core_pipeline LABEL core
   SOURCES test_registration.cpp test_model.cpp
   LIBS scantag::core)
+scantag_add_test(NAME test_core_export LABEL core
+  SOURCES test_export.cpp
+  LIBS scantag::core)
 
 scantag_add_test(NAME test_core_view LABEL core
   SOURCES test_view_colouring.cpp test_view_lod.cpp test_view_pick.cpp test_view_camera.cpp
@@ -84,3 +87,14 @@ scantag_add_test(NAME test_core_structure LABEL core
 # --- corrections (h16): structure corrections as operations on the model, corrections.json ---
 scantag_add_test(NAME test_core_corrections LABEL core SOURCES test_model_corrections.cpp LIBS scantag::core)
 target_compile_definitions(test_core_corrections PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# --- layers: every include of core/, widgets/, app/, plugins/ against docs/layers.txt ---
+# The second test runs the same check on a tree with six planted violations, so the check itself
+# is shown to fail when it must.
+add_test(NAME test_layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DLAYERS=${PROJECT_SOURCE_DIR}/docs/layers.txt
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+add_test(NAME test_layers_catches_plants
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture -DLAYERS=${PROJECT_SOURCE_DIR}/docs/layers.txt
+          -DEXPECT_VIOLATIONS=6 -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(test_layers test_layers_catches_plants PROPERTIES LABELS core)
