@@ -7,6 +7,7 @@ set(core_base_sources
   geometry/Scan.cpp
   geometry/Pose2DTrack.cpp
   params/ParameterSet.cpp
+  params/ParamTable.cpp
 )
 
 # --- io (PLY, PTX) ---

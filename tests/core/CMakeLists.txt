@@ -83,3 +83,9 @@ scantag_add_test(NAME test_core_structure LABEL core
 
 # --- corrections (h16): structure corrections as operations on the model, corrections.json ---
 scantag_add_test(NAME test_core_corrections LABEL core SOURCES test_model_corrections.cpp LIBS scantag::core)
+
+# --- parameters declared once (issue 16): every set's defaults, the derived structs, the drifts ---
+scantag_add_test(NAME test_core_params LABEL core
+  SOURCES test_param_table.cpp
+  LIBS scantag::core)
+target_compile_definitions(test_core_params PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
