@@ -48,10 +48,11 @@ struct RegistrationFlags {
 void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& flags);
 // Registers from parsed picks with the registration sets of `params` (target_fit,
 // network_adjustment, target_qa, icp); prints warnings to stderr, writes the report when asked.
+// `used` receives those sets with the values the run was made with (for the project).
 Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans,
                                                          const std::vector<registration::Pick>& picks,
                                                          const RegistrationFlags& flags, const std::vector<std::string>& params,
-                                                         const TaskContext& ctx);
+                                                         const TaskContext& ctx, std::vector<ParameterSet>* used = nullptr);
 // Imports every file through the application's importers; scan names must be unique.
 // `command` names the caller in errors ("run", "register", "detect").
 Result<std::vector<Scan>> importScans(const std::vector<std::string>& files, const std::string& command, const TaskContext& ctx);

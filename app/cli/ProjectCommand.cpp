@@ -12,7 +12,8 @@ namespace scantag::cli {
 
 int saveRunToProject(const std::string& file, const std::vector<Scan>& scans,
                      const std::vector<registration::Pick>* picks, const registration::RegistrationResult* reg,
-                     const std::vector<rfid::TagRecord>* tags, const TaskContext& ctx) {
+                     const std::vector<rfid::TagRecord>* tags, const TaskContext& ctx,
+                     const std::vector<ParameterSet>& registrationSets) {
     using namespace scantag::project;
     auto store = ProjectStore::openOrCreate(file);
     if (!store) { printError(store.error().describe()); return 1; }
@@ -45,6 +46,8 @@ int saveRunToProject(const std::string& file, const std::vector<Scan>& scans,
         for (const auto& sc : reg->scans)
             r.poses.push_back({sc.name, sc.registered ? std::optional(sc.worldFromScan) : std::nullopt, sc.reason});
         if (auto id = s.addRegistration(r); !id) { printError(id.error().describe()); return 1; }
+        for (const auto& set : registrationSets)
+            if (!check(s.saveParameterSet(set))) return 1;
     }
     if (tags && !check(s.replaceTags(*tags))) return 1;
     if (!check(s.setMetadata("written_by", std::string("scantag-cli ") + SCANTAG_VERSION))) return 1;

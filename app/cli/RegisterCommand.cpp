@@ -9,14 +9,74 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
-#include <map>
+#include <locale>
 #include <set>
+#include <sstream>
 
 namespace scantag::cli {
 
+namespace {
+std::string metres(double v) {
+    std::ostringstream os;
+    os.imbue(std::locale::classic());
+    os << v;
+    return os.str();
+}
+
+ParameterSet* findSet(std::vector<ParameterSet>& sets, const std::string& name) {
+    for (auto& s : sets)
+        if (s.name() == name) return &s;
+    return nullptr;
+}
+
+// The registration sets with the command line's values: --target-radius, then every --param.
+// With `proposals`, also sphere_proposals (register --propose).
+Result<std::vector<ParameterSet>> registrationParameterSets(const RegistrationFlags& f, const std::vector<std::string>& params,
+                                                            bool proposals) {
+    std::vector<ParameterSet> sets{registration::targetFitParameters(), registration::adjustParameters(),
+                                   registration::qaParameters(), registration::icpParameters()};
+    if (proposals) sets.push_back(registration::proposalParameters());
+    if (f.targetRadiusM)
+        if (auto st = findSet(sets, "target_fit")->set("target_radius_m", *f.targetRadiusM); !st) return st.error();
+    for (const auto& a : params) {
+        const auto dot = a.find('.');
+        ParameterSet* set = dot == std::string::npos ? nullptr : findSet(sets, a.substr(0, dot));
+        if (!set) {
+            std::string names;
+            for (const auto& s : sets) names += (names.empty() ? "" : ", ") + s.name();
+            return makeError(ErrorCode::InvalidArgument,
+                             "scantag-cli: --param " + a + ": expected SET.NAME=VALUE with SET one of " + names);
+        }
+        if (auto st = set->assign(a.substr(dot + 1)); !st) return st.error();
+    }
+    return sets;
+}
+
+Result<registration::RegistrationOptions> registrationOptions(const RegistrationFlags& f, std::vector<ParameterSet>& sets) {
+    registration::RegistrationOptions o;
+    o.snap = !f.noSnap;
+    const ParameterSet& fit = *findSet(sets, "target_fit");
+    o.sphere = registration::sphereFitOptionsFrom(fit);
+    o.disc = registration::discFitOptionsFrom(fit);
+    o.checker = registration::checkerFitOptionsFrom(fit);
+    const auto kind = registration::targetKindFromName(f.targetKind);
+    if (!kind) return makeError(ErrorCode::InvalidArgument, "scantag-cli: --target " + f.targetKind + ": expected sphere, disc or checkerboard");
+    o.targetKind = *kind;
+    o.adjust = !f.noAdjust;
+    o.adjustment = registration::adjustOptionsFrom(*findSet(sets, "network_adjustment"));
+    o.qa = registration::qaOptionsFrom(*findSet(sets, "target_qa"));
+    o.excludeFlagged = f.excludeFlagged;
+    o.exclude = std::set<std::string>(f.exclude.begin(), f.exclude.end());
+    o.icp = f.icp;
+    o.icpOptions = registration::icpOptionsFrom(*findSet(sets, "icp"));
+    return o;
+}
+} // namespace
+
 void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
     cmd.add_flag("--icp", f.icp, "Refine every scan by point-to-plane ICP after the target solution");
-    cmd.add_option("--target-radius", f.targetRadiusM, "Sphere target radius in metres (default 0.0725)")
+    cmd.add_option("--target-radius", f.targetRadiusM,
+                   "Sphere target radius in metres (default " + metres(kSphereTargetRadiusM) + "); proposals use it too")
         ->check(CLI::Range(0.005, 1.0));
     cmd.add_option("--target", f.targetKind, "Target kind the picks snap to: sphere (default), disc or checkerboard")
         ->check(CLI::IsMember({"sphere", "disc", "checkerboard"}));
@@ -27,45 +87,13 @@ void addRegistrationFlags(CLI::App& cmd, RegistrationFlags& f) {
     cmd.add_option("--report", f.reportDir, "Write report.html, topview.png, picks.csv, residuals.csv here");
 }
 
-Result<registration::RegistrationOptions> registrationOptions(const RegistrationFlags& f, const std::vector<std::string>& params) {
-    std::map<std::string, ParameterSet> sets;
-    for (auto s : {registration::targetFitParameters(), registration::adjustParameters(), registration::qaParameters(),
-                   registration::icpParameters()})
-        sets.emplace(s.name(), s);
-    if (f.targetRadiusM)
-        if (auto st = sets["target_fit"].set("target_radius_m", *f.targetRadiusM); !st) return st.error();
-    for (const auto& a : params) {
-        const auto dot = a.find('.');
-        if (dot == std::string::npos || !sets.count(a.substr(0, dot)))
-            return makeError(ErrorCode::InvalidArgument, "scantag-cli: --param " + a +
-                                                             ": expected SET.NAME=VALUE with SET one of target_fit, "
-                                                             "network_adjustment, target_qa, icp");
-        if (auto st = sets[a.substr(0, dot)].assign(a.substr(dot + 1)); !st) return st.error();
-    }
-    registration::RegistrationOptions o;
-    o.snap = !f.noSnap;
-    o.sphere = registration::sphereFitOptionsFrom(sets["target_fit"]);
-    o.disc = registration::discFitOptionsFrom(sets["target_fit"]);
-    o.checker = registration::checkerFitOptionsFrom(sets["target_fit"]);
-    const auto kind = registration::targetKindFromName(f.targetKind);
-    if (!kind) return makeError(ErrorCode::InvalidArgument, "scantag-cli: --target " + f.targetKind + ": expected sphere, disc or checkerboard");
-    o.targetKind = *kind;
-    o.adjust = !f.noAdjust;
-    o.adjustment = registration::adjustOptionsFrom(sets["network_adjustment"]);
-    o.qa = registration::qaOptionsFrom(sets["target_qa"]);
-    o.excludeFlagged = f.excludeFlagged;
-    o.exclude = std::set<std::string>(f.exclude.begin(), f.exclude.end());
-    o.icp = f.icp;
-    o.icpOptions = registration::icpOptionsFrom(sets["icp"]);
-    o.icpWarnSigmaFactor = sets["icp"].getDouble("warn_sigma_factor");
-    return o;
-}
-
 Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>& scans,
                                                          const std::vector<registration::Pick>& picks,
                                                          const RegistrationFlags& f, const std::vector<std::string>& params,
-                                                         const TaskContext& ctx) {
-    auto opt = registrationOptions(f, params);
+                                                         const TaskContext& ctx, std::vector<ParameterSet>* used) {
+    auto sets = registrationParameterSets(f, params, false);
+    if (!sets) return sets.error();
+    auto opt = registrationOptions(f, *sets);
     if (!opt) return opt.error();
     auto res = registration::registerScans(scans, picks, *opt, ctx);
     if (!res) return res.error();
@@ -74,6 +102,7 @@ Result<registration::RegistrationResult> runRegistration(const std::vector<Scan>
         if (!s.registered && !s.reason.empty()) std::cerr << s.reason << '\n';
     if (f.reportDir)
         if (auto st = registration::writeRegistrationReport(*f.reportDir, scans, *res, ctx); !st) return st.error();
+    if (used) *used = std::move(*sets);
     return res;
 }
 
@@ -102,9 +131,13 @@ int runRegister(const RegisterOptions& opt, const StageParams& params) {
     auto scans = importScans(opt.scans, "register", ctx);
     if (!scans) { printError(scans.error().describe()); return 1; }
     if (opt.propose) {
-        // Candidates only: printed for the operator, never used as picks.
+        // Candidates only: printed for the operator, never used as picks. The sphere radius is the
+        // fits' (target_fit.target_radius_m, --target-radius): a candidate is confirmed by that fit.
+        auto sets = registrationParameterSets(opt.flags, params.assignments, true);
+        if (!sets) { printError(sets.error().describe()); return 1; }
+        const auto options = registration::proposalOptionsFrom(*findSet(*sets, "sphere_proposals"), *findSet(*sets, "target_fit"));
         for (const auto& s : *scans) {
-            auto props = registration::proposeSphereTargets(s, {}, ctx);
+            auto props = registration::proposeSphereTargets(s, options, ctx);
             if (!props) { printError(props.error().describe()); return 1; }
             for (const auto& p : *props)
                 std::cout << "proposal," << s.name << ',' << p.centre.x() << ',' << p.centre.y() << ',' << p.centre.z() << ','

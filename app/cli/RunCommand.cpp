@@ -97,13 +97,15 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     std::optional<std::vector<registration::Pick>> picksRead;
     std::optional<registration::RegistrationResult> solved;
     std::vector<std::string> unregistered(scans.size()); // why scan i has no pose; empty: placed
+    std::vector<ParameterSet> registrationSets; // what the registration was made with, for the project
     if (!plan.wants("register") && opt.picks) {
         std::cerr << "run: register: not run: not in --stages; " << *opt.picks << " is not used\n";
     } else if (plan.wants("register") && !opt.picks) {
         notRun("register", "no --picks given; each scan keeps its file's own pose", false);
     } else if (plan.wants("register")) {
         auto picks = registration::readPicksCsv(*opt.picks);
-        auto reg = picks ? runRegistration(scans, *picks, opt.registration, params.without("structure"), ctx)
+        auto reg = picks ? runRegistration(scans, *picks, opt.registration, params.without("structure"), ctx,
+                                           &registrationSets)
                          : Result<registration::RegistrationResult>(picks.error());
         if (!reg) {
             notRun("register", reg.error().describe(), true);
@@ -167,7 +169,7 @@ int runPipeline(const RunOptions& opt, const StageParams& params) {
     std::cout << '\n';
     if (opt.project)
         if (int saved = saveRunToProject(*opt.project, scans, picksRead ? &*picksRead : nullptr, solved ? &*solved : nullptr,
-                                         tags ? &*tags : nullptr, ctx);
+                                         tags ? &*tags : nullptr, ctx, registrationSets);
             saved != 0)
             return saved;
     return rc;

@@ -39,16 +39,18 @@ namespace scantag::io {
 
 // How the rotating-platform reader fuses theta2 and which ranges it keeps. The seed gives no
 // numbers; the defaults describe a potentiometer good to ~2 mrad, an IMU angle good to ~1 mrad and
-// the RPLIDAR's 6 m range from the seed.
+// the RPLIDAR's 6 m range from the seed. Each member is declared once, in rig/RigLogIO.cpp
+// (parameter set "rig-rotating-platform"); the constructor gives those defaults.
 struct RotatingPlatformParams {
-    double potVarianceRad2 = 4e-6;     // Q of equation (4): potentiometer error variance
-    double imuVarianceRad2 = 1e-6;     // R: IMU angle error variance
-    double processVarianceRad2 = 0.0;  // added to Q for platform motion between rows (0 = the seed's filter)
-    double rangeMinM = 0.0;            // returns need rangeMinM < r < rangeMaxM
-    double rangeMaxM = 6.0;
+    RotatingPlatformParams();
+    double potVarianceRad2;      // Q of equation (4): potentiometer error variance
+    double imuVarianceRad2;      // R: IMU angle error variance
+    double processVarianceRad2;  // added to Q for platform motion between rows (0 = the seed's filter)
+    double rangeMinM;            // returns need rangeMinM < r < rangeMaxM
+    double rangeMaxM;
     // When the log header states pot/imu variances or the range interval, use those instead of the
     // values above (the header describes the rig that wrote the log).
-    bool preferHeaderValues = true;
+    bool preferHeaderValues;
 };
 
 // The same parameters as a ParameterSet named "rig-rotating-platform": pot_variance_rad2,

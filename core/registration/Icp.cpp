@@ -1,5 +1,7 @@
 #include "core/registration/Icp.h"
 
+#include "core/params/ParamTable.h"
+
 #include "core/registration/detail/PointSearch.h"
 
 #include <Eigen/Dense>
@@ -220,26 +222,29 @@ Result<IcpResult> refineScan(const Scan& source, const Eigen::Isometry3d& init, 
     return res;
 }
 
-ParameterSet icpParameters() {
-    return ParameterSet("icp",
-                        {ParamSpec::real("voxel_m", "Voxel size", "m", 0.02, 0.0, 0.5, "Down-sampling of both clouds; 0 keeps all"),
-                         ParamSpec::integer("normal_neighbours", "Normal neighbours", "", 12, 3, 100),
-                         ParamSpec::real("max_correspondence_m", "Maximum pair distance", "m", 0.05, 0.001, 5.0,
-                                         "Farther pairs are outside the overlap"),
-                         ParamSpec::real("tukey_m", "Robust cut-off", "m", 0.02, 0.0005, 1.0),
-                         ParamSpec::integer("max_iterations", "Maximum iterations", "", 30, 1, 1000),
-                         ParamSpec::real("warn_sigma_factor", "Warning factor", "x sigma", 3.0, 0.1, 100.0,
-                                         "Warn when ICP moves a pose more than this multiple of its target-solution sigma")});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using O = IcpOptions;
+    static const ParamTable t = ParamTable("icp")
+        .add(P::real("voxel_m", "Voxel size", "m", 0.02, 0.0, 0.5, "Down-sampling of both clouds; 0 keeps all"), &O::voxelM)
+        .add(P::integer("normal_neighbours", "Normal neighbours", "", 12, 3, 100), &O::normalNeighbours)
+        .add(P::real("max_correspondence_m", "Maximum pair distance", "m", 0.05, 0.001, 5.0,
+                     "Farther pairs are outside the overlap"),
+             &O::maxCorrespondenceM)
+        .add(P::real("tukey_m", "Robust cut-off", "m", 0.02, 0.0005, 1.0), &O::tukeyM)
+        .add(P::integer("max_iterations", "Maximum iterations", "", 30, 1, 1000), &O::maxIterations)
+        .add(P::real("warn_sigma_factor", "Warning factor", "x sigma", 3.0, 0.1, 100.0,
+                     "Warn when ICP moves a pose more than this multiple of its target-solution sigma"),
+             &O::warnSigmaFactor);
+    return t;
 }
+} // namespace
 
-IcpOptions icpOptionsFrom(const ParameterSet& p) {
-    IcpOptions o;
-    o.voxelM = p.getDouble("voxel_m");
-    o.normalNeighbours = int(p.getInt("normal_neighbours"));
-    o.maxCorrespondenceM = p.getDouble("max_correspondence_m");
-    o.tukeyM = p.getDouble("tukey_m");
-    o.maxIterations = int(p.getInt("max_iterations"));
-    return o;
-}
+IcpOptions::IcpOptions() { table().defaults(*this); }
+
+ParameterSet icpParameters() { return table().parameters(); }
+
+IcpOptions icpOptionsFrom(const ParameterSet& p) { return table().read<IcpOptions>(p); }
 
 } // namespace scantag::registration

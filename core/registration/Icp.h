@@ -20,15 +20,21 @@
 
 namespace scantag::registration {
 
+// The members filled by parameter set "icp" are declared once, in Icp.cpp (name, unit, range,
+// default, help); the constructor gives those defaults.
 struct IcpOptions {
-    double voxelM = 0.02;              // down-sampling of both clouds; 0 keeps every point
-    int normalNeighbours = 12;
-    double maxCorrespondenceM = 0.05;
-    double tukeyM = 0.02;              // point-to-plane residuals beyond this get no weight
-    int maxIterations = 30;
+    IcpOptions();
+    double voxelM;                     // down-sampling of both clouds; 0 keeps every point
+    int normalNeighbours;
+    double maxCorrespondenceM;
+    double tukeyM;                     // point-to-plane residuals beyond this get no weight
+    int maxIterations;
     double convergenceM = 1e-5;        // stop when a step moves less than this ...
     double convergenceRad = 1e-6;      // ... and turns less than this
     double sourceSampleM = 0;          // icpPointToPlane: voxel of the source subsample that is paired; 0 pairs all
+    // Not the ICP's own: registerScans warns when ICP moves a pose more than this multiple of its
+    // target-solution sigma. Here because it is a parameter of the "icp" set.
+    double warnSigmaFactor;
 };
 
 struct IcpResult {

@@ -1,5 +1,7 @@
 #include "core/registration/NetworkAdjustment.h"
 
+#include "core/params/ParamTable.h"
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
@@ -157,21 +159,26 @@ Result<NetworkResult> adjustNetwork(const std::vector<Observation>& obs, const s
     return res;
 }
 
-ParameterSet adjustParameters() {
-    return ParameterSet("network_adjustment",
-                        {ParamSpec::real("huber_m", "Huber scale", "m", 0.01, 0.0001, 1.0,
-                                         "Observations farther than this from their target count linearly"),
-                         ParamSpec::integer("max_iterations", "Maximum iterations", "", 100, 1, 10000),
-                         ParamSpec::real("pick_sigma_m", "Pick sigma", "m", 0.002, 0.00001, 0.1,
-                                         "A-priori sigma per axis, used when the network has no redundancy")});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using O = AdjustOptions;
+    static const ParamTable t = ParamTable("network_adjustment")
+        .add(P::real("huber_m", "Huber scale", "m", 0.01, 0.0001, 1.0,
+                     "Observations farther than this from their target count linearly"),
+             &O::huberM)
+        .add(P::integer("max_iterations", "Maximum iterations", "", 100, 1, 10000), &O::maxIterations)
+        .add(P::real("pick_sigma_m", "Pick sigma", "m", 0.002, 0.00001, 0.1,
+                     "A-priori sigma per axis, used when the network has no redundancy"),
+             &O::pickSigmaM);
+    return t;
 }
+} // namespace
 
-AdjustOptions adjustOptionsFrom(const ParameterSet& p) {
-    AdjustOptions o;
-    o.huberM = p.getDouble("huber_m");
-    o.maxIterations = int(p.getInt("max_iterations"));
-    o.pickSigmaM = p.getDouble("pick_sigma_m");
-    return o;
-}
+AdjustOptions::AdjustOptions() { table().defaults(*this); }
+
+ParameterSet adjustParameters() { return table().parameters(); }
+
+AdjustOptions adjustOptionsFrom(const ParameterSet& p) { return table().read<AdjustOptions>(p); }
 
 } // namespace scantag::registration

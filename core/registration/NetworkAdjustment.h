@@ -19,10 +19,12 @@
 
 namespace scantag::registration {
 
+// Declared once, in NetworkAdjustment.cpp (parameter set "network_adjustment").
 struct AdjustOptions {
-    double huberM = 0.01;        // Huber loss scale on each observation's 3-D residual
-    int maxIterations = 100;
-    double pickSigmaM = 0.002;   // a-priori sigma per axis, used when there is no redundancy
+    AdjustOptions();
+    double huberM;               // Huber loss scale on each observation's 3-D residual
+    int maxIterations;
+    double pickSigmaM;           // a-priori sigma per axis, used when there is no redundancy
 };
 
 struct PoseSigma {

@@ -245,11 +245,11 @@ Result<RegistrationResult> registerScans(const std::vector<Scan>& scans, const s
             const double moveM = (icp->worldFromSource.translation() - s.targetPose.translation()).norm();
             if (!s.sigma.known) {
                 s.icpNote = "ICP: " + s.name + ": no target-solution uncertainty to compare the ICP move with";
-            } else if (moveM > o.icpWarnSigmaFactor * s.sigma.translationNormM() ||
-                       icp->rotationRad > o.icpWarnSigmaFactor * s.sigma.rotationNormRad()) {
+            } else if (moveM > o.icpOptions.warnSigmaFactor * s.sigma.translationNormM() ||
+                       icp->rotationRad > o.icpOptions.warnSigmaFactor * s.sigma.rotationNormRad()) {
                 s.icpNote = "ICP: " + s.name + ": moved the pose " + fmt(moveM * 1000) + " mm / " +
                             fmt(icp->rotationRad * 180 / std::numbers::pi * 1000, 1) + " mdeg, more than " +
-                            fmt(o.icpWarnSigmaFactor, 1) + " sigma of the target solution (" +
+                            fmt(o.icpOptions.warnSigmaFactor, 1) + " sigma of the target solution (" +
                             fmt(s.sigma.translationNormM() * 1000) + " mm / " +
                             fmt(s.sigma.rotationNormRad() * 180 / std::numbers::pi * 1000, 1) + " mdeg)";
                 res.warnings.push_back(s.icpNote);

@@ -34,8 +34,7 @@ struct RegistrationOptions {
     bool excludeFlagged = false;       // leave flagged observations out and solve again
     std::set<std::string> exclude;     // "T3" (every scan) or "T3@scan_01" (one observation)
     bool icp = false;
-    IcpOptions icpOptions;
-    double icpWarnSigmaFactor = 3.0;
+    IcpOptions icpOptions;            // with the warning factor for ICP moves
 };
 
 struct PickOutcome {

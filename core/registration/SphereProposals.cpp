@@ -1,5 +1,8 @@
 #include "core/registration/SphereProposals.h"
 
+#include "core/params/ParamTable.h"
+#include "core/registration/TargetFit.h"
+
 #include "core/registration/detail/PointSearch.h"
 #include "core/registration/detail/SphereModel.h"
 
@@ -106,28 +109,29 @@ Result<std::vector<SphereProposal>> proposeSphereTargets(const Scan& scan, const
     return out;
 }
 
-ParameterSet proposalParameters() {
-    return ParameterSet("sphere_proposals",
-                        {ParamSpec::real("target_radius_m", "Sphere radius", "m", 0.0725, 0.005, 1.0),
-                         ParamSpec::real("voxel_m", "Voxel size", "m", 0.01, 0.001, 0.1, "Down-sampling before voting"),
-                         ParamSpec::integer("normal_neighbours", "Normal neighbours", "", 12, 5, 100),
-                         ParamSpec::real("inlier_band_m", "Inlier band", "m", 0.006, 0.0005, 0.05),
-                         ParamSpec::integer("min_support", "Minimum support", "points", 30, 5, 100000),
-                         ParamSpec::real("min_coverage", "Minimum cap coverage", "", 0.75, 0.0, 1.0),
-                         ParamSpec::real("max_rms_m", "Maximum RMS", "m", 0.006, 0.0001, 0.1),
-                         ParamSpec::integer("max_candidates", "Maximum candidates", "", 50, 1, 10000)});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using O = ProposalOptions;
+    static const ParamTable t = ParamTable("sphere_proposals")
+        .add(P::real("voxel_m", "Voxel size", "m", 0.01, 0.001, 0.1, "Down-sampling before voting"), &O::voxelM)
+        .add(P::integer("normal_neighbours", "Normal neighbours", "", 12, 5, 100), &O::normalNeighbours)
+        .add(P::real("inlier_band_m", "Inlier band", "m", 0.006, 0.0005, 0.05), &O::inlierBandM)
+        .add(P::integer("min_support", "Minimum support", "points", 30, 5, 100000), &O::minSupport)
+        .add(P::real("min_coverage", "Minimum cap coverage", "", 0.75, 0.0, 1.0), &O::minCoverage)
+        .add(P::real("max_rms_m", "Maximum RMS", "m", 0.006, 0.0001, 0.1), &O::maxRmsM)
+        .add(P::integer("max_candidates", "Maximum candidates", "", 50, 1, 10000), &O::maxCandidates);
+    return t;
 }
+} // namespace
 
-ProposalOptions proposalOptionsFrom(const ParameterSet& p) {
-    ProposalOptions o;
-    o.radiusM = p.getDouble("target_radius_m");
-    o.voxelM = p.getDouble("voxel_m");
-    o.normalNeighbours = int(p.getInt("normal_neighbours"));
-    o.inlierBandM = p.getDouble("inlier_band_m");
-    o.minSupport = int(p.getInt("min_support"));
-    o.minCoverage = p.getDouble("min_coverage");
-    o.maxRmsM = p.getDouble("max_rms_m");
-    o.maxCandidates = int(p.getInt("max_candidates"));
+ProposalOptions::ProposalOptions() : radiusM(SphereFitOptions().radiusM) { table().defaults(*this); }
+
+ParameterSet proposalParameters() { return table().parameters(); }
+
+ProposalOptions proposalOptionsFrom(const ParameterSet& p, const ParameterSet& targetFit) {
+    ProposalOptions o = table().read<ProposalOptions>(p);
+    o.radiusM = sphereFitOptionsFrom(targetFit).radiusM;
     return o;
 }
 

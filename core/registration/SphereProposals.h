@@ -17,16 +17,19 @@
 
 namespace scantag::registration {
 
+// Declared once, in SphereProposals.cpp (parameter set "sphere_proposals"), except the radius: it
+// is the sphere fit's (target_fit.target_radius_m), since a proposal is confirmed by that fit.
 struct ProposalOptions {
-    double radiusM = 0.0725;
-    double voxelM = 0.01;          // down-sampling before normals and voting
-    int normalNeighbours = 12;
-    double inlierBandM = 0.006;    // |distance - radius| within this: on the sphere
-    int minSupport = 30;           // on-sphere points (after down-sampling) for a candidate
-    double minCoverage = 0.75;     // fraction of 12 angular sectors of the visible cap holding points
+    ProposalOptions();
+    double radiusM;
+    double voxelM;                 // down-sampling before normals and voting
+    int normalNeighbours;
+    double inlierBandM;            // |distance - radius| within this: on the sphere
+    int minSupport;                // on-sphere points (after down-sampling) for a candidate
+    double minCoverage;            // fraction of 12 angular sectors of the visible cap holding points
     double maxInsideFraction = 0.05; // points inside the sphere, relative to the support
-    double maxRmsM = 0.006;
-    int maxCandidates = 50;
+    double maxRmsM;
+    int maxCandidates;
 };
 
 struct SphereProposal {
@@ -42,6 +45,7 @@ Result<std::vector<SphereProposal>> proposeSphereTargets(const Scan& scan, const
                                                          const TaskContext& ctx = {});
 
 ParameterSet proposalParameters();
-ProposalOptions proposalOptionsFrom(const ParameterSet& params);
+// `params` from proposalParameters(), `targetFit` from targetFitParameters() (the radius).
+ProposalOptions proposalOptionsFrom(const ParameterSet& params, const ParameterSet& targetFit);
 
 } // namespace scantag::registration

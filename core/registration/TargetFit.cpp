@@ -1,5 +1,7 @@
 #include "core/registration/TargetFit.h"
 
+#include "core/params/ParamTable.h"
+
 #include "core/registration/detail/PlateFit.h"
 #include "core/registration/detail/PointSearch.h"
 #include "core/registration/detail/SphereModel.h"
@@ -184,48 +186,54 @@ Result<TargetFit> fitDiscTarget(const Cloud& cloud, const Eigen::Vector3d& click
     return fit;
 }
 
-ParameterSet targetFitParameters() {
-    return ParameterSet("target_fit",
-                        {ParamSpec::real("target_radius_m", "Sphere radius", "m", 0.0725, 0.005, 1.0, "Known radius of the sphere targets"),
-                         ParamSpec::real("neighbourhood_factor", "Neighbourhood", "x radius", 2.0, 1.1, 5.0,
-                                         "Points within this multiple of the radius around the click are fitted"),
-                         ParamSpec::integer("min_points", "Minimum points", "", 25, 5, 100000, "Fewer inliers: the fit is refused"),
-                         ParamSpec::real("max_rms_m", "Maximum RMS", "m", 0.006, 0.0001, 0.1, "Larger fit RMS: the fit is refused"),
-                         ParamSpec::real("tukey_m", "Robust cut-off", "m", 0.010, 0.0005, 0.2, "Residuals beyond this get no weight"),
-                         ParamSpec::real("disc_radius_m", "Disc radius", "m", 0.06, 0.005, 1.0, "Radius of the bright disc of planar targets"),
-                         ParamSpec::real("disc_neighbourhood_m", "Disc neighbourhood", "m", 0.15, 0.01, 2.0,
-                                         "Points within this distance of the click are fitted"),
-                         ParamSpec::real("checker_neighbourhood_m", "Checkerboard neighbourhood", "m", 0.12, 0.01, 2.0,
-                                         "Points within this distance of the click are fitted (2x2 checkerboard targets)")});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using S = SphereFitOptions;
+    using D = DiscFitOptions;
+    using C = CheckerFitOptions;
+    // The disc and checkerboard fits have their own minimum (60): they split the plate's
+    // intensities and fit an edge, which needs more points than a sphere (issue 16: the CLI gave
+    // them the sphere's 25 while the GUI used 60). One RMS limit serves all three fits.
+    static const ParamTable t = ParamTable("target_fit")
+        .add(P::real("target_radius_m", "Sphere radius", "m", kSphereTargetRadiusM, 0.005, 1.0,
+                     "Known radius of the sphere targets"),
+             &S::radiusM)
+        .add(P::real("neighbourhood_factor", "Neighbourhood", "x radius", 2.0, 1.1, 5.0,
+                     "Points within this multiple of the radius around the click are fitted"),
+             &S::neighbourhoodFactor)
+        .add(P::integer("min_points", "Minimum points", "", 25, 5, 100000, "Fewer sphere inliers: the fit is refused"),
+             &S::minPoints)
+        .add(P::real("max_rms_m", "Maximum RMS", "m", 0.006, 0.0001, 0.1, "Larger fit RMS: the fit is refused"),
+             &S::maxRmsM, &D::maxPlaneRmsM, &C::maxPlaneRmsM, &C::maxEdgeRmsM)
+        .add(P::real("tukey_m", "Robust cut-off", "m", 0.010, 0.0005, 0.2, "Residuals beyond this get no weight"),
+             &S::tukeyM)
+        .add(P::real("disc_radius_m", "Disc radius", "m", 0.06, 0.005, 1.0, "Radius of the bright disc of planar targets"),
+             &D::discRadiusM)
+        .add(P::real("disc_neighbourhood_m", "Disc neighbourhood", "m", 0.15, 0.01, 2.0,
+                     "Points within this distance of the click are fitted"),
+             &D::neighbourhoodM)
+        .add(P::integer("disc_min_points", "Disc minimum points", "", 60, 5, 100000,
+                        "Fewer plate points around a disc: the fit is refused"),
+             &D::minPoints)
+        .add(P::real("checker_neighbourhood_m", "Checkerboard neighbourhood", "m", 0.12, 0.01, 2.0,
+                     "Points within this distance of the click are fitted (2x2 checkerboard targets)"),
+             &C::neighbourhoodM)
+        .add(P::integer("checker_min_points", "Checkerboard minimum points", "", 60, 5, 100000,
+                        "Fewer plate points around a checkerboard: the fit is refused"),
+             &C::minPoints);
+    return t;
 }
+} // namespace
 
-SphereFitOptions sphereFitOptionsFrom(const ParameterSet& p) {
-    SphereFitOptions o;
-    o.radiusM = p.getDouble("target_radius_m");
-    o.neighbourhoodFactor = p.getDouble("neighbourhood_factor");
-    o.minPoints = int(p.getInt("min_points"));
-    o.maxRmsM = p.getDouble("max_rms_m");
-    o.tukeyM = p.getDouble("tukey_m");
-    return o;
-}
+SphereFitOptions::SphereFitOptions() { table().defaults(*this); }
+DiscFitOptions::DiscFitOptions() { table().defaults(*this); }
+CheckerFitOptions::CheckerFitOptions() { table().defaults(*this); }
 
-DiscFitOptions discFitOptionsFrom(const ParameterSet& p) {
-    DiscFitOptions o;
-    o.discRadiusM = p.getDouble("disc_radius_m");
-    o.neighbourhoodM = p.getDouble("disc_neighbourhood_m");
-    o.minPoints = int(p.getInt("min_points"));
-    o.maxPlaneRmsM = p.getDouble("max_rms_m");
-    return o;
-}
-
-CheckerFitOptions checkerFitOptionsFrom(const ParameterSet& p) {
-    CheckerFitOptions o;
-    o.neighbourhoodM = p.getDouble("checker_neighbourhood_m");
-    o.minPoints = int(p.getInt("min_points"));
-    o.maxPlaneRmsM = p.getDouble("max_rms_m");
-    o.maxEdgeRmsM = p.getDouble("max_rms_m");
-    return o;
-}
+ParameterSet targetFitParameters() { return table().parameters(); }
+SphereFitOptions sphereFitOptionsFrom(const ParameterSet& p) { return table().read<SphereFitOptions>(p); }
+DiscFitOptions discFitOptionsFrom(const ParameterSet& p) { return table().read<DiscFitOptions>(p); }
+CheckerFitOptions checkerFitOptionsFrom(const ParameterSet& p) { return table().read<CheckerFitOptions>(p); }
 
 std::optional<TargetKind> targetKindFromName(const std::string& name) {
     if (name == "sphere") return TargetKind::Sphere;

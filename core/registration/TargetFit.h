@@ -13,6 +13,7 @@
 // All functions are reentrant; the cloud is only read. Units: metres.
 #include "core/base/Result.h"
 #include "core/geometry/Cloud.h"
+#include "core/geometry/SphereTarget.h"
 #include "core/params/ParameterSet.h"
 
 #include <Eigen/Core>
@@ -22,28 +23,35 @@
 
 namespace scantag::registration {
 
+// The parameters of the three fits are declared once, in TargetFit.cpp (parameter set
+// "target_fit": name, unit, range, default, help and the members each fills); the constructors
+// give those defaults, so `SphereFitOptions o;` and a default set agree. Members without a
+// parameter keep their initializer here.
 struct SphereFitOptions {
-    double radiusM = 0.0725;           // known target radius
-    double neighbourhoodFactor = 2.0;  // points within factor * radius of the click are used
-    int minPoints = 25;                // fewer inliers: refused
-    double maxRmsM = 0.006;            // larger inlier RMS: refused
-    double tukeyM = 0.010;             // residual cut-off of the robust refinement
+    SphereFitOptions();
+    double radiusM;                    // known target radius (kSphereTargetRadiusM)
+    double neighbourhoodFactor;        // points within factor * radius of the click are used
+    int minPoints;                     // fewer inliers: refused
+    double maxRmsM;                    // larger inlier RMS: refused
+    double tukeyM;                     // residual cut-off of the robust refinement
     int maxIterations = 30;
 };
 
 struct DiscFitOptions {
-    double discRadiusM = 0.06;         // radius of the bright disc
-    double neighbourhoodM = 0.15;      // points within this distance of the click are used
-    int minPoints = 60;
-    double maxPlaneRmsM = 0.006;       // plane fit RMS above this: refused
+    DiscFitOptions();
+    double discRadiusM;                // radius of the bright disc
+    double neighbourhoodM;             // points within this distance of the click are used
+    int minPoints;
+    double maxPlaneRmsM;               // plane fit RMS above this: refused
     double radiusToleranceM = 0.015;   // fitted edge radius farther than this from discRadiusM: refused
 };
 
 struct CheckerFitOptions {
-    double neighbourhoodM = 0.12;      // points within this distance of the click are used
-    int minPoints = 60;
-    double maxPlaneRmsM = 0.006;       // plane fit RMS above this: refused
-    double maxEdgeRmsM = 0.006;        // edge-line RMS above this: refused
+    CheckerFitOptions();
+    double neighbourhoodM;             // points within this distance of the click are used
+    int minPoints;
+    double maxPlaneRmsM;               // plane fit RMS above this: refused
+    double maxEdgeRmsM;                // edge-line RMS above this: refused
     double minAgreement = 0.8;         // fraction of plate points whose brightness fits the 2x2 pattern
     double searchM = 0.05;             // the crossing is searched this far from the click's projection
 };
@@ -74,7 +82,8 @@ Result<TargetFit> fitDiscTarget(const Cloud& cloud, const Eigen::Vector3d& click
 Result<TargetFit> fitCheckerboardTarget(const Cloud& cloud, const Eigen::Vector3d& click, const Eigen::Vector3d& scannerOrigin,
                                         const CheckerFitOptions& options, const std::string& subject);
 
-// Parameter set "target_fit" (names in snake_case with units) and its conversion.
+// Parameter set "target_fit" (names in snake_case with units) and its conversion. The sphere
+// radius also places the proposals (proposalOptionsFrom), so one value serves both.
 ParameterSet targetFitParameters();
 SphereFitOptions sphereFitOptionsFrom(const ParameterSet& params);
 DiscFitOptions discFitOptionsFrom(const ParameterSet& params);

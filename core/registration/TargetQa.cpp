@@ -1,5 +1,7 @@
 #include "core/registration/TargetQa.h"
 
+#include "core/params/ParamTable.h"
+
 #include "core/registration/RigidSolve.h"
 
 #include <algorithm>
@@ -216,16 +218,24 @@ std::vector<LooResult> leaveOneOut(const std::vector<Observation>& obs, const st
     return res;
 }
 
-ParameterSet qaParameters() {
-    return ParameterSet("target_qa",
-                        {ParamSpec::real("loo_factor", "Outlier factor", "x median", 3.0, 1.0, 100.0,
-                                         "Flag a leave-one-out residual above this multiple of the median"),
-                         ParamSpec::real("loo_min_m", "Outlier floor", "m", 0.005, 0.0, 1.0, "Never flag below this"),
-                         ParamSpec::real("loo_max_m", "Outlier ceiling", "m", 0.020, 0.0001, 10.0, "Always flag above this")});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using O = QaOptions;
+    static const ParamTable t = ParamTable("target_qa")
+        .add(P::real("loo_factor", "Outlier factor", "x median", 3.0, 1.0, 100.0,
+                     "Flag a leave-one-out residual above this multiple of the median"),
+             &O::factor)
+        .add(P::real("loo_min_m", "Outlier floor", "m", 0.005, 0.0, 1.0, "Never flag below this"), &O::minFlagM)
+        .add(P::real("loo_max_m", "Outlier ceiling", "m", 0.020, 0.0001, 10.0, "Always flag above this"), &O::maxFlagM);
+    return t;
 }
+} // namespace
 
-QaOptions qaOptionsFrom(const ParameterSet& p) {
-    return QaOptions{p.getDouble("loo_factor"), p.getDouble("loo_min_m"), p.getDouble("loo_max_m")};
-}
+QaOptions::QaOptions() { table().defaults(*this); }
+
+ParameterSet qaParameters() { return table().parameters(); }
+
+QaOptions qaOptionsFrom(const ParameterSet& p) { return table().read<QaOptions>(p); }
 
 } // namespace scantag::registration

@@ -28,10 +28,12 @@
 
 namespace scantag::registration {
 
+// Declared once, in TargetQa.cpp (parameter set "target_qa").
 struct QaOptions {
-    double factor = 3.0;       // flag when the LOO residual exceeds factor x the median ...
-    double minFlagM = 0.005;   // ... and this floor (pure noise is never flagged)
-    double maxFlagM = 0.020;   // always flag above this
+    QaOptions();
+    double factor;             // flag when the LOO residual exceeds factor x the median ...
+    double minFlagM;           // ... and this floor (pure noise is never flagged)
+    double maxFlagM;           // always flag above this
 };
 
 struct LooResult {

@@ -12,7 +12,7 @@ namespace scantag::sim::detail {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTargetRadiusM = 0.0725;
+constexpr double kTargetRadiusM = kSphereTargetRadiusM; // the fit and proposals assume it
 
 bool placeScannerSetups(SceneDraft& d) {
     Eigen::AlignedBox2d box;

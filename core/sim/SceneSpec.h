@@ -2,6 +2,7 @@
 // The simulated scene: a furnished room (world frame = room frame, z up, floor at z = 0) with its
 // ground truth, the primitives that realise it for ray casting, and the scanner set-ups.
 // Produced by makeScene (SceneGenerator.h); a plain value, safe to share as const between threads.
+#include "core/geometry/SphereTarget.h"
 #include "core/sim/Primitive.h"
 
 #include <Eigen/Geometry>
@@ -113,7 +114,7 @@ struct DecorSpec {
 struct TargetSpec {
     std::string id;                // T1..
     Eigen::Vector3d centre;
-    double radiusM = 0.0725;
+    double radiusM = kSphereTargetRadiusM;
     std::string mount;             // wall|stand
 };
 

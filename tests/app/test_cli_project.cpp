@@ -112,3 +112,34 @@ TEST(CliProject, InfoRefusesBadFilesWithOneLineNamingThem) {
     std::string text((std::istreambuf_iterator<char>(in)), {});
     EXPECT_EQ(text, "not a project");
 }
+
+// A project keeps the parameters its results came from (issue 16: ProjectContent::parameterSets
+// was written by nobody): every set the run was made with, with the values given on the command
+// line, readable back into the same sets.
+TEST(CliProject, RunSavesTheParameterSetsItUsed) {
+    const fs::path tmp = kTmp.parent_path() / "cli-project-params";
+    fs::remove_all(tmp);
+    const auto dir = tmp / "sim";
+    auto s = runProcess(kSim, {"--out", dir.string(), "--seed", "12", "--scans", "2", "--step-deg", "1.5", "--quiet"});
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    const auto project = tmp / "room.stproj";
+    auto r = runProcess(kCli, {"run", (dir / "scan_00.ply").string(), (dir / "scan_01.ply").string(), "--picks",
+                               (dir / "picks.csv").string(), "--no-snap", "--target-radius", "0.06", "--param",
+                               "target_fit.max_rms_m=0.007", "--param", "network_adjustment.huber_m=0.02", "--out",
+                               (tmp / "out").string(), "--project", project.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto info = runProcess(kCli, {"project", "info", project.string()});
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_EQ(nlohmann::json::parse(info.out)["parameter_sets"], 4) << info.out;
+
+    auto store = project::ProjectStore::open(project, project::Access::ReadOnly);
+    ASSERT_TRUE(store) << store.error().describe();
+    auto sets = (*store)->parameterSets();
+    ASSERT_TRUE(sets);
+    for (const char* name : {"target_fit", "network_adjustment", "target_qa", "icp"}) EXPECT_TRUE(sets->count(name)) << name;
+    const auto values = [&](const char* name) { return nlohmann::json::parse(sets->at(name))["values"]; };
+    EXPECT_EQ(values("target_fit")["target_radius_m"], 0.06);
+    EXPECT_EQ(values("target_fit")["max_rms_m"], 0.007);
+    EXPECT_EQ(values("network_adjustment")["huber_m"], 0.02);
+    EXPECT_EQ(values("target_qa")["loo_factor"], 3.0); // defaults are stored too: the file says what was used
+}

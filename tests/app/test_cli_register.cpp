@@ -236,3 +236,33 @@ TEST_F(CliRegister, TargetKindIsCheckedAndSphereIsTheDefault) {
     }
     EXPECT_NEAR(a["rms_m"].get<double>(), b["rms_m"].get<double>(), 1e-12);
 }
+
+// --propose takes the sphere radius from --target-radius as the fits do (issue 16: the proposals
+// were made with the built-in radius whatever the flag said). The room's spheres are found at
+// their own radius; at twice it, nothing is proposed where they are.
+TEST_F(CliRegister, ProposeTakesTheTargetRadius) {
+    auto propose = [](std::vector<std::string> extra) {
+        std::vector<std::string> a = {"register", scans()[0], "--propose"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        auto r = runProcess(kCli, a);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        std::vector<Eigen::Vector3d> centres;
+        std::istringstream lines(r.out);
+        for (std::string line; std::getline(lines, line);) {
+            if (line.rfind("proposal,", 0) != 0) continue;
+            std::istringstream f(line.substr(9));
+            std::string scan, x, y, z;
+            std::getline(f, scan, ',');
+            std::getline(f, x, ',');
+            std::getline(f, y, ',');
+            std::getline(f, z, ',');
+            centres.emplace_back(std::stod(x), std::stod(y), std::stod(z));
+        }
+        return centres;
+    };
+    const auto atRadius = propose({});
+    ASSERT_GE(atRadius.size(), 3u);
+    const auto atTwice = propose({"--target-radius", "0.145"});
+    for (const auto& p : atTwice)
+        for (const auto& q : atRadius) EXPECT_GT((p - q).norm(), 0.03) << p.transpose() << " near " << q.transpose();
+}

@@ -86,6 +86,6 @@ scantag_add_test(NAME test_core_corrections LABEL core SOURCES test_model_correc
 
 # --- parameters declared once (issue 16): every set's defaults, the derived structs, the drifts ---
 scantag_add_test(NAME test_core_params LABEL core
-  SOURCES test_param_table.cpp
+  SOURCES test_params_declared.cpp test_params_drift.cpp test_param_table.cpp
   LIBS scantag::core)
 target_compile_definitions(test_core_params PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

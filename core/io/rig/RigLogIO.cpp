@@ -1,37 +1,44 @@
 #include "core/io/RigLogIO.h"
 
 #include "core/io/IoSupport.h"
+#include "core/params/ParamTable.h"
 #include "core/io/rig/RigLogText.h"
 
 namespace scantag::io {
 
 namespace fs = std::filesystem;
 
-ParameterSet rotatingPlatformParameters() {
-    const RotatingPlatformParams d;
-    return ParameterSet(
-        "rig-rotating-platform",
-        {ParamSpec::real("pot_variance_rad2", "Potentiometer variance", "rad^2", d.potVarianceRad2, 0, 10,
-                         "Q of the platform-angle Kalman filter: error variance of the potentiometer angle"),
-         ParamSpec::real("imu_variance_rad2", "IMU variance", "rad^2", d.imuVarianceRad2, 0, 10,
-                         "R of the platform-angle Kalman filter: error variance of the IMU angle"),
-         ParamSpec::real("process_variance_rad2", "Process variance", "rad^2", d.processVarianceRad2, 0, 10,
-                         "Added to Q for platform motion between rows; 0 is the seed's filter"),
-         ParamSpec::real("range_min_m", "Minimum range", "m", d.rangeMinM, 0, 1e4, "Ranges at or below are no return"),
-         ParamSpec::real("range_max_m", "Maximum range", "m", d.rangeMaxM, 0, 1e4, "Ranges at or above are no return"),
-         ParamSpec::boolean("prefer_header_values", "Prefer the log header", d.preferHeaderValues,
-                            "Use the variances and range interval stated in the log header when present")});
+namespace {
+const ParamTable& table() {
+    using P = ParamSpec;
+    using R = RotatingPlatformParams;
+    static const ParamTable t = ParamTable("rig-rotating-platform")
+        .add(P::real("pot_variance_rad2", "Potentiometer variance", "rad^2", 4e-6, 0, 10,
+                     "Q of the platform-angle Kalman filter: error variance of the potentiometer angle"),
+             &R::potVarianceRad2)
+        .add(P::real("imu_variance_rad2", "IMU variance", "rad^2", 1e-6, 0, 10,
+                     "R of the platform-angle Kalman filter: error variance of the IMU angle"),
+             &R::imuVarianceRad2)
+        .add(P::real("process_variance_rad2", "Process variance", "rad^2", 0.0, 0, 10,
+                     "Added to Q for platform motion between rows; 0 is the seed's filter"),
+             &R::processVarianceRad2)
+        .add(P::real("range_min_m", "Minimum range", "m", 0.0, 0, 1e4, "Ranges at or below are no return"), &R::rangeMinM)
+        .add(P::real("range_max_m", "Maximum range", "m", 6.0, 0, 1e4, "Ranges at or above are no return"), &R::rangeMaxM)
+        .add(P::boolean("prefer_header_values", "Prefer the log header", true,
+                        "Use the variances and range interval stated in the log header when present"),
+             &R::preferHeaderValues);
+    return t;
 }
+} // namespace
+
+RotatingPlatformParams::RotatingPlatformParams() { table().defaults(*this); }
+
+ParameterSet rotatingPlatformParameters() { return table().parameters(); }
 
 Result<RotatingPlatformParams> rotatingPlatformParamsFrom(const ParameterSet& set) {
     RotatingPlatformParams p;
     try {
-        p.potVarianceRad2 = set.getDouble("pot_variance_rad2");
-        p.imuVarianceRad2 = set.getDouble("imu_variance_rad2");
-        p.processVarianceRad2 = set.getDouble("process_variance_rad2");
-        p.rangeMinM = set.getDouble("range_min_m");
-        p.rangeMaxM = set.getDouble("range_max_m");
-        p.preferHeaderValues = set.getBool("prefer_header_values");
+        table().read(set, p);
     } catch (const std::exception& e) {
         return makeError(ErrorCode::InvalidArgument, "rotating-platform parameters: set '" + set.name() + "': " + e.what());
     }

@@ -1,0 +1,78 @@
+// The drifts issue 16 found between a parameter's copies, each checked where it showed: a struct
+// default against what its parameter set gives.
+#include "core/io/RigLogIO.h"
+#include "core/registration/Icp.h"
+#include "core/registration/NetworkAdjustment.h"
+#include "core/registration/SphereProposals.h"
+#include "core/registration/TargetFit.h"
+#include "core/registration/TargetQa.h"
+#include "core/structure/StructureParams.h"
+
+#include <gtest/gtest.h>
+
+
+namespace scantag {
+namespace {
+
+using namespace registration;
+
+// The GUI builds options structs as they are (`DiscFitOptions o;`), the CLI from the default
+// parameter set: both must judge the same target the same way.
+TEST(ParamsDrift, TheFitsFromTheDefaultSetEqualTheirStructDefaults) {
+    const ParameterSet set = targetFitParameters();
+    const SphereFitOptions sphere = sphereFitOptionsFrom(set), sphereStruct;
+    EXPECT_EQ(sphere.radiusM, sphereStruct.radiusM);
+    EXPECT_EQ(sphere.neighbourhoodFactor, sphereStruct.neighbourhoodFactor);
+    EXPECT_EQ(sphere.minPoints, sphereStruct.minPoints);
+    EXPECT_EQ(sphere.maxRmsM, sphereStruct.maxRmsM);
+    EXPECT_EQ(sphere.tukeyM, sphereStruct.tukeyM);
+    EXPECT_EQ(sphere.maxIterations, sphereStruct.maxIterations);
+    const DiscFitOptions disc = discFitOptionsFrom(set), discStruct;
+    EXPECT_EQ(disc.discRadiusM, discStruct.discRadiusM);
+    EXPECT_EQ(disc.neighbourhoodM, discStruct.neighbourhoodM);
+    EXPECT_EQ(disc.minPoints, discStruct.minPoints) << "the CLI and the GUI judge the same disc differently";
+    EXPECT_EQ(disc.maxPlaneRmsM, discStruct.maxPlaneRmsM);
+    EXPECT_EQ(disc.radiusToleranceM, discStruct.radiusToleranceM);
+    const CheckerFitOptions checker = checkerFitOptionsFrom(set), checkerStruct;
+    EXPECT_EQ(checker.neighbourhoodM, checkerStruct.neighbourhoodM);
+    EXPECT_EQ(checker.minPoints, checkerStruct.minPoints);
+    EXPECT_EQ(checker.maxPlaneRmsM, checkerStruct.maxPlaneRmsM);
+    EXPECT_EQ(checker.maxEdgeRmsM, checkerStruct.maxEdgeRmsM);
+    EXPECT_EQ(checker.minAgreement, checkerStruct.minAgreement);
+    EXPECT_EQ(checker.searchM, checkerStruct.searchM);
+}
+
+TEST(ParamsDrift, TheOtherSetsFromTheirDefaultsEqualTheirStructDefaults) {
+    const IcpOptions icp = icpOptionsFrom(icpParameters()), icpStruct;
+    EXPECT_EQ(icp.voxelM, icpStruct.voxelM);
+    EXPECT_EQ(icp.normalNeighbours, icpStruct.normalNeighbours);
+    EXPECT_EQ(icp.maxCorrespondenceM, icpStruct.maxCorrespondenceM);
+    EXPECT_EQ(icp.tukeyM, icpStruct.tukeyM);
+    EXPECT_EQ(icp.maxIterations, icpStruct.maxIterations);
+    const AdjustOptions adjust = adjustOptionsFrom(adjustParameters()), adjustStruct;
+    EXPECT_EQ(adjust.huberM, adjustStruct.huberM);
+    EXPECT_EQ(adjust.maxIterations, adjustStruct.maxIterations);
+    EXPECT_EQ(adjust.pickSigmaM, adjustStruct.pickSigmaM);
+    const QaOptions qa = qaOptionsFrom(qaParameters()), qaStruct;
+    EXPECT_EQ(qa.factor, qaStruct.factor);
+    EXPECT_EQ(qa.minFlagM, qaStruct.minFlagM);
+    EXPECT_EQ(qa.maxFlagM, qaStruct.maxFlagM);
+    const auto rig = io::rotatingPlatformParamsFrom(io::rotatingPlatformParameters());
+    ASSERT_TRUE(rig.ok());
+    const io::RotatingPlatformParams rigStruct;
+    EXPECT_EQ(rig->potVarianceRad2, rigStruct.potVarianceRad2);
+    EXPECT_EQ(rig->imuVarianceRad2, rigStruct.imuVarianceRad2);
+    EXPECT_EQ(rig->processVarianceRad2, rigStruct.processVarianceRad2);
+    EXPECT_EQ(rig->rangeMinM, rigStruct.rangeMinM);
+    EXPECT_EQ(rig->rangeMaxM, rigStruct.rangeMaxM);
+    EXPECT_EQ(rig->preferHeaderValues, rigStruct.preferHeaderValues);
+    const structure::StructureParams st = structure::StructureParams::from(structure::structureParameters()), stStruct;
+    EXPECT_EQ(st.voxelSizeM, stStruct.voxelSizeM);
+    EXPECT_EQ(st.outlierNeighbours, stStruct.outlierNeighbours);
+    EXPECT_EQ(st.holeMaxDepthM, stStruct.holeMaxDepthM);
+    EXPECT_EQ(st.detectMoldings, stStruct.detectMoldings);
+    EXPECT_EQ(st.threads, stStruct.threads);
+}
+
+} // namespace
+} // namespace scantag
