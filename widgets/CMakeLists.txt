@@ -86,6 +86,8 @@ set(widgets_project_sources
 set(widgets_params_sources
   params/ParameterForm.cpp
   params/ParameterForm.h
+  params/SessionParameters.cpp
+  params/SessionParameters.h
 )
 # --- end parameter forms ---
 

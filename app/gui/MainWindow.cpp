@@ -12,6 +12,7 @@
 #include "widgets/panels/TagMarkerLink.h"
 #include "widgets/panels/TagsPanel.h"
 #include "widgets/panels/WelcomePanel.h"
+#include "widgets/params/SessionParameters.h"
 #include "widgets/shell/MessageBar.h"
 #include "widgets/shell/PickCollection.h"
 #include "widgets/shell/ProjectDocument.h"
@@ -157,6 +158,13 @@ QDockWidget* MainWindow::addPanelDock(QWidget* panel, const QString& title, cons
 
 void MainWindow::createDocks() {
     scansPanel_ = new widgets::ScansPanel;
+    {
+        std::vector<ParameterSet> importerSets;
+        for (const auto& imp : plugins::applicationImporters().importers())
+            if (ParameterSet set = imp->parameters(); !set.specs().empty()) importerSets.push_back(std::move(set));
+        importParams_ = new widgets::SessionParameters(std::move(importerSets), this);
+        scansPanel_->setImportParameters(importParams_);
+    }
     registrationPanel_ = new widgets::RegistrationPanel;
     structurePanel_ = new widgets::StructurePanel;
     tagsPanel_ = new widgets::TagsPanel;
@@ -201,6 +209,11 @@ void MainWindow::createMenus() {
     project_->document()->addPart(tagsPanel_->collection());
     project_->document()->addPart(registrationPanel_->collection());
     project_->document()->addPart(structurePanel_->collection());
+    // The parameter sets the results come from go into the project too; an edit is unsaved work.
+    for (widgets::SessionParameters* params : {importParams_, registrationPanel_->parameters(), structurePanel_->parameters()}) {
+        project_->document()->addPart(params);
+        connect(params, &widgets::SessionParameters::changed, project_->document(), &widgets::ProjectDocument::markModified);
+    }
     rebuildRecentMenu();
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -328,7 +341,10 @@ void MainWindow::openPaths(const QStringList& all) {
                                            : tr("Opening %n inputs", nullptr, int(paths.size()));
     logPanel_->addMessage(LogLevel::Info, tr("Open"), paths.join(QStringLiteral(", ")));
     runner_->run(
-        name, [inputs](const TaskContext& ctx) { return widgets::loadScanInputs(inputs, plugins::applicationImporters(), ctx); },
+        name,
+        [inputs, params = importParams_->sets()](const TaskContext& ctx) {
+            return widgets::loadScanInputs(inputs, plugins::applicationImporters(), ctx, params);
+        },
         [this](Result<widgets::LoadedScans> result) {
             if (!result) return; // the runner's taskFinished already logged the error or the cancel
             QStringList problems;

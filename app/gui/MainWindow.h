@@ -25,6 +25,7 @@ class RegistrationPanel;
 class ReviewPanel;
 class ScanCollection;
 class ScansPanel;
+class SessionParameters;
 class SceneStatusLabel;
 class StructurePanel;
 class TagsPanel;
@@ -96,6 +97,7 @@ private:
     widgets::MessageBar* messageBar_ = nullptr;
     QStackedWidget* stack_ = nullptr;
     widgets::ScansPanel* scansPanel_ = nullptr;
+    widgets::SessionParameters* importParams_ = nullptr; // the importers' parameter sets
     widgets::RegistrationPanel* registrationPanel_ = nullptr;
     widgets::StructurePanel* structurePanel_ = nullptr;
     widgets::TagsPanel* tagsPanel_ = nullptr;

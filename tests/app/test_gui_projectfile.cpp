@@ -14,9 +14,11 @@
 #include "core/rfid/TagTableCsv.h"
 #include "widgets/panels/LogPanel.h"
 #include "widgets/panels/RegistrationPanel.h"
+#include "widgets/panels/ScansPanel.h"
 #include "widgets/panels/StructurePanel.h"
 #include "widgets/panels/TagTableModel.h"
 #include "widgets/panels/TagsPanel.h"
+#include "widgets/params/ParameterForm.h"
 #include "widgets/shell/MessageBar.h"
 #include "widgets/shell/PickCollection.h"
 #include "widgets/shell/ProjectDocument.h"
@@ -31,6 +33,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDoubleSpinBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -247,6 +250,50 @@ TEST(GuiProjectFile, SaveReopenGivesTheSameSessionAndSavesThatMoveNoPointsKeepTh
     EXPECT_TRUE(back->scans[1]->worldFromScan.matrix() == pose.matrix());
     EXPECT_TRUE(sameScan(*back->scans[0], *win.scanCollection()->scans()[0]));
     EXPECT_EQ(back->tags[0].label, "W1 north");
+}
+
+// The project keeps the parameters its results came from (issue 16: no one wrote the parameter
+// sets): the structure form's voxel size and the registration's sphere radius as the operator set
+// them are in the file, and a window opening it shows them.
+TEST(GuiProjectFile, SaveReopenKeepsTheParameterSets) {
+    const QString dir = scratchDir("project-params");
+    const QString file = dir + "/params.stproj";
+    MainWindow win;
+    win.show();
+    openSession(win, dir);
+    auto* voxel = qobject_cast<QDoubleSpinBox*>(win.findChild<w::StructurePanel*>()->parameterForm()->editorFor("voxel_size_m"));
+    ASSERT_TRUE(voxel);
+    voxel->setValue(0.035);
+    win.findChild<w::RegistrationPanel*>()->setSphereRadiusM(0.05);
+    auto rigForm = [](MainWindow& m) {
+        return m.scansPanel()->importOptions()->findChild<w::ParameterForm*>("importParams_rig-rotating-platform");
+    };
+    ASSERT_TRUE(rigForm(win));
+    auto* rangeMax = qobject_cast<QDoubleSpinBox*>(rigForm(win)->editorFor("range_max_m"));
+    ASSERT_TRUE(rangeMax);
+    rangeMax->setValue(9.0);
+    ASSERT_TRUE(saveAsAndWait(win, file));
+    EXPECT_FALSE(doc(win)->isModified());
+    auto back = scantag::project::loadProject(file.toStdString());
+    ASSERT_TRUE(scantag::project::testing::isOk(back));
+    EXPECT_TRUE(back->parameterSets.count("structure"));
+    EXPECT_TRUE(back->parameterSets.count("target_fit"));
+    rangeMax->setValue(8.5); // after the save: not in the file, and unsaved work
+    EXPECT_TRUE(doc(win)->isModified());
+    ASSERT_TRUE(saveAsAndWait(win, dir + "/params-later.stproj"));
+
+    MainWindow again;
+    again.show();
+    ASSERT_TRUE(openAndWait(again, file));
+    auto* panel = again.findChild<w::StructurePanel*>();
+    EXPECT_DOUBLE_EQ(panel->parameterForm()->parameters().getDouble("voxel_size_m"), 0.035);
+    auto* shown = qobject_cast<QDoubleSpinBox*>(panel->parameterForm()->editorFor("voxel_size_m"));
+    ASSERT_TRUE(shown);
+    EXPECT_DOUBLE_EQ(shown->value(), 0.035);
+    EXPECT_DOUBLE_EQ(again.findChild<w::RegistrationPanel*>()->sphereRadiusM(), 0.05);
+    ASSERT_TRUE(rigForm(again));
+    EXPECT_DOUBLE_EQ(rigForm(again)->parameters().getDouble("range_max_m"), 9.0);
+    EXPECT_FALSE(doc(again)->isModified());
 }
 
 TEST(GuiProjectFile, TagEditsThroughTheEditMenuDriveTheCleanStateAndTheTitle) {

@@ -1,19 +1,24 @@
 // The drifts issue 16 found between a parameter's copies, each checked where it showed: a struct
-// default against what its parameter set gives.
+// default against what its parameter set gives, and the sphere radius written in many places.
 #include "core/io/RigLogIO.h"
 #include "core/registration/Icp.h"
 #include "core/registration/NetworkAdjustment.h"
 #include "core/registration/SphereProposals.h"
 #include "core/registration/TargetFit.h"
 #include "core/registration/TargetQa.h"
+#include "core/sim/SceneSpec.h"
 #include "core/structure/StructureParams.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace scantag {
 namespace {
 
+namespace fs = std::filesystem;
 using namespace registration;
 
 // The GUI builds options structs as they are (`DiscFitOptions o;`), the CLI from the default
@@ -72,6 +77,31 @@ TEST(ParamsDrift, TheOtherSetsFromTheirDefaultsEqualTheirStructDefaults) {
     EXPECT_EQ(st.holeMaxDepthM, stStruct.holeMaxDepthM);
     EXPECT_EQ(st.detectMoldings, stStruct.detectMoldings);
     EXPECT_EQ(st.threads, stStruct.threads);
+}
+
+// The sphere target radius (72.5 mm, the 145 mm spheres) is one declaration in the code the
+// product is built from: the fit, the proposals, the simulator, the CLI's help and the GUI all take
+// it from there. The tests are left out: they state the truth of their own scenes.
+TEST(ParamsDrift, TheSphereTargetRadiusIsWrittenOnce) {
+    const fs::path root = SCANTAG_SOURCE_DIR;
+    std::vector<std::string> places;
+    for (const char* dir : {"core", "app", "widgets", "plugins"})
+        for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+            const auto ext = e.path().extension();
+            if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
+            std::ifstream in(e.path());
+            std::string line;
+            for (int n = 1; std::getline(in, line); ++n)
+                if (line.find("0.0725") != std::string::npos || line.find("72.5") != std::string::npos)
+                    places.push_back(fs::relative(e.path(), root).string() + ":" + std::to_string(n));
+        }
+    std::ostringstream all;
+    for (const auto& p : places) all << p << '\n';
+    EXPECT_EQ(places.size(), 1u) << all.str();
+    // And the places that take it agree.
+    EXPECT_EQ(SphereFitOptions{}.radiusM, sim::TargetSpec{}.radiusM);
+    EXPECT_EQ(ProposalOptions{}.radiusM, sim::TargetSpec{}.radiusM);
+    EXPECT_EQ(targetFitParameters().getDouble("target_radius_m"), sim::TargetSpec{}.radiusM);
 }
 
 } // namespace

@@ -9,7 +9,7 @@ target_link_libraries(bench_point_cloud_view PRIVATE scantag::widgets Qt6::Test)
 
 # Parameter forms: plain Qt widgets (no VTK), still labelled gui since they need a QApplication.
 scantag_add_test(NAME test_widgets_params LABEL gui
-  SOURCES test_parameter_form.cpp QtAppEnvironment.cpp
+  SOURCES test_parameter_form.cpp test_panel_parameters.cpp QtAppEnvironment.cpp
   LIBS scantag::widgets Qt6::Test)
 
 # The Tags panel: table, editing with undo, import/export, markers, search and fly-to (h-tagsgui).

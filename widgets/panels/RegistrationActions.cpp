@@ -3,6 +3,8 @@
 #include "widgets/panels/CorrespondenceModel.h"
 #include "widgets/panels/RegistrationCommands.h"
 #include "widgets/panels/RegistrationPanel.h"
+#include "widgets/params/ParameterForm.h"
+#include "widgets/params/SessionParameters.h"
 #include "widgets/shell/ScanCollection.h"
 #include "widgets/view/PointCloudView.h"
 
@@ -105,9 +107,17 @@ void RegistrationPanel::setTargetKind(TargetKind kind) { kind_->setCurrentIndex(
 
 TargetKind RegistrationPanel::targetKind() const { return TargetKind(kind_->currentData().toInt()); }
 
-void RegistrationPanel::setSphereRadiusM(double radiusM) { radius_->setValue(radiusM * 1000.0); }
+void RegistrationPanel::setSphereRadiusM(double radiusM) {
+    ParameterSet fit = params_->get("target_fit");
+    if (fit.set("target_radius_m", radiusM).ok()) params_->set(fit);
+}
 
-double RegistrationPanel::sphereRadiusM() const { return radius_->value() / 1000.0; }
+double RegistrationPanel::sphereRadiusM() const { return params_->get("target_fit").getDouble("target_radius_m"); }
+
+void RegistrationPanel::refreshRadiusEditor() {
+    radius_->setParameters(params_->get("target_fit"),
+                           {targetKind() == TargetKind::Sphere ? "target_radius_m" : "disc_radius_m"});
+}
 
 void RegistrationPanel::setNextTarget(const QString& id) {
     const int i = next_->findData(id);
@@ -134,13 +144,12 @@ bool RegistrationPanel::pickLocal(int scanIndex, const Eigen::Vector3d& click, c
     const std::string subject = name + " in " + scan.name;
     const TargetKind kind = targetKind();
     Result<registration::TargetFit> fit = makeError(ErrorCode::Internal, "no fit");
+    const ParameterSet& fitSet = params_->get("target_fit");
     if (kind == TargetKind::Sphere) {
-        registration::SphereFitOptions o;
-        o.radiusM = sphereRadiusM();
-        fit = registration::fitSphereTarget(scan.cloud, click, scan.scannerOrigin, o, subject);
+        fit = registration::fitSphereTarget(scan.cloud, click, scan.scannerOrigin, registration::sphereFitOptionsFrom(fitSet),
+                                            subject);
     } else {
-        registration::DiscFitOptions o;
-        o.discRadiusM = sphereRadiusM();
+        registration::DiscFitOptions o = registration::discFitOptionsFrom(fitSet);
         o.neighbourhoodM = std::max(o.neighbourhoodM, 2.5 * o.discRadiusM);
         fit = registration::fitDiscTarget(scan.cloud, click, scan.scannerOrigin, o, subject);
     }
@@ -252,8 +261,8 @@ void RegistrationPanel::proposeTargets() {
     if (!scans_ || !runner_ || busy_) return;
     std::vector<std::shared_ptr<const Scan>> scans;
     for (int i : solveScans()) scans.push_back(scans_->scans()[std::size_t(i)]);
-    registration::ProposalOptions o;
-    o.radiusM = sphereRadiusM();
+    const registration::ProposalOptions o =
+        registration::proposalOptionsFrom(params_->get("sphere_proposals"), params_->get("target_fit"));
     busy_ = true;
     refreshButtons();
     runner_->run(
@@ -333,7 +342,13 @@ void RegistrationPanel::solve() {
         if (std::find(names.begin(), names.end(), p.scan) != names.end()) picks.push_back(p);
     registration::RegistrationOptions o;
     o.snap = false; // the picks are already the fitted centres
-    o.sphere.radiusM = sphereRadiusM();
+    const ParameterSet& fitSet = params_->get("target_fit");
+    o.sphere = registration::sphereFitOptionsFrom(fitSet);
+    o.disc = registration::discFitOptionsFrom(fitSet);
+    o.checker = registration::checkerFitOptionsFrom(fitSet);
+    o.adjustment = registration::adjustOptionsFrom(params_->get("network_adjustment"));
+    o.qa = registration::qaOptionsFrom(params_->get("target_qa"));
+    o.icpOptions = registration::icpOptionsFrom(params_->get("icp"));
     o.exclude = picks_->exclusions();
     o.icp = icp_->isChecked();
     const Eigen::Isometry3d worldFromReference = scans.front()->worldFromScan;

@@ -3,12 +3,15 @@
 #include "widgets/panels/RegistrationPanel.h"
 
 #include "widgets/panels/CorrespondenceModel.h"
+#include "widgets/params/ParameterForm.h"
+#include "widgets/params/SessionParameters.h"
 #include "widgets/shell/ScanCollection.h"
 #include "widgets/view/PointCloudView.h"
 
+#include "core/registration/Registration.h"
+
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -17,6 +20,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -32,6 +36,15 @@ namespace {
 
 QString mmText(double m, int decimals = 1) { return QString::number(m * 1000.0, 'f', decimals); }
 
+QString setTitle(const std::string& name) {
+    if (name == "target_fit") return RegistrationPanel::tr("Target fit");
+    if (name == "sphere_proposals") return RegistrationPanel::tr("Sphere proposals");
+    if (name == "network_adjustment") return RegistrationPanel::tr("Network adjustment");
+    if (name == "target_qa") return RegistrationPanel::tr("Leave-one-out check");
+    if (name == "icp") return RegistrationPanel::tr("ICP refinement");
+    return QString::fromStdString(name);
+}
+
 QTableWidgetItem* item(const QString& text, bool right = true) {
     auto* it = new QTableWidgetItem(text);
     it->setTextAlignment(right ? (Qt::AlignRight | Qt::AlignVCenter) : (Qt::AlignLeft | Qt::AlignVCenter));
@@ -43,7 +56,12 @@ QTableWidgetItem* item(const QString& text, bool right = true) {
 
 RegistrationPanel::RegistrationPanel(QWidget* parent)
     : QWidget(parent), picks_(new PickCollection(this)), model_(new CorrespondenceModel(picks_, this)),
-      ownStack_(new QUndoStack(this)), stack_(ownStack_) {
+      ownStack_(new QUndoStack(this)),
+      params_(new SessionParameters({registration::targetFitParameters(), registration::proposalParameters(),
+                                     registration::adjustParameters(), registration::qaParameters(),
+                                     registration::icpParameters()},
+                                    this)),
+      stack_(ownStack_) {
     buildUi();
     connect(picks_, &PickCollection::changed, this, [this] {
         refreshTargets();
@@ -88,16 +106,12 @@ void RegistrationPanel::buildUi() {
     kind_ = new QComboBox(pickBox);
     kind_->addItem(tr("Sphere"), int(TargetKind::Sphere));
     kind_->addItem(tr("Disc (planar)"), int(TargetKind::Disc));
-    radius_ = new QDoubleSpinBox(pickBox);
+    // The chosen type's radius: target_fit's own parameter, shown here too because an operator
+    // changes it with the type (its editor comes from the declaration like every other).
+    radius_ = new ParameterForm(pickBox);
     radius_->setObjectName(QStringLiteral("registrationRadius"));
-    radius_->setRange(5.0, 1000.0);
-    radius_->setDecimals(1);
-    radius_->setSingleStep(0.5);
-    radius_->setSuffix(tr(" mm"));
-    radius_->setValue(72.5);
-    radius_->setToolTip(tr("Sphere radius, or the bright disc's radius for disc targets"));
+    radius_->layout()->setContentsMargins(0, 0, 0, 0);
     typeRow->addWidget(kind_, 1);
-    typeRow->addWidget(new QLabel(tr("radius"), pickBox));
     typeRow->addWidget(radius_);
     pickForm->addRow(tr("Type:"), typeRow);
     next_ = new QComboBox(pickBox);
@@ -201,6 +215,25 @@ void RegistrationPanel::buildUi() {
     exportRow->addStretch(1);
     resLayout->addLayout(exportRow);
     tabs_->addTab(resPage, tr("Results"));
+    // Parameters: every set's form, from the sets' declarations.
+    auto* paramScroll = new QScrollArea(tabs_);
+    paramScroll->setObjectName(QStringLiteral("registrationParameters"));
+    paramScroll->setWidgetResizable(true);
+    auto* paramPage = new QWidget(paramScroll);
+    auto* paramLayout = new QVBoxLayout(paramPage);
+    paramLayout->setContentsMargins(4, 4, 4, 4);
+    for (const ParameterSet& set : params_->sets()) {
+        auto* box = new QGroupBox(setTitle(set.name()), paramPage);
+        auto* form = new ParameterForm(box);
+        form->setObjectName(QStringLiteral("registrationParams_") + QString::fromStdString(set.name()));
+        form->setParameters(set);
+        (new QVBoxLayout(box))->addWidget(form);
+        paramLayout->addWidget(box);
+        forms_.push_back(form);
+    }
+    paramLayout->addStretch(1);
+    paramScroll->setWidget(paramPage);
+    tabs_->addTab(paramScroll, tr("Parameters"));
     layout->addWidget(tabs_, 1);
 
     auto* solveRow = new QHBoxLayout;
@@ -233,10 +266,26 @@ void RegistrationPanel::buildUi() {
         refreshButtons();
     });
     connect(kind_, &QComboBox::currentIndexChanged, this, [this] {
-        const bool sphere = targetKind() == TargetKind::Sphere;
-        radius_->setValue(sphere ? 72.5 : 60.0);
-        propose_->setEnabled(sphere && !busy_);
+        refreshRadiusEditor();
+        propose_->setEnabled(targetKind() == TargetKind::Sphere && !busy_);
     });
+    // Every form writes through params_, and every form showing that set follows it (the editor
+    // that made the change only gets its own value back).
+    for (ParameterForm* form : forms_)
+        connect(form, &ParameterForm::parameterChanged, this, [this, form] { params_->set(form->parameters()); });
+    connect(radius_, &ParameterForm::parameterChanged, this, [this] { params_->set(radius_->parameters()); });
+    connect(params_, &SessionParameters::changed, this, [this](const QString& name) {
+        for (ParameterForm* form : forms_)
+            if (form->parameters().name() == name.toStdString()) form->showValues(params_->get(name.toStdString()));
+        if (name == QLatin1String("target_fit")) radius_->showValues(params_->get("target_fit"));
+    });
+    connect(params_, &SessionParameters::restored, this, [this] {
+        for (ParameterForm* form : forms_) form->showValues(params_->get(form->parameters().name()));
+        radius_->showValues(params_->get("target_fit"));
+    });
+    connect(params_, &SessionParameters::restoreProblem, this,
+            [this](const QString& why) { showMessage(LogLevel::Warning, tr("Parameters kept at their defaults: %1").arg(why)); });
+    refreshRadiusEditor();
     connect(pick_, &QPushButton::toggled, this, &RegistrationPanel::setPickMode);
     connect(propose_, &QPushButton::clicked, this, &RegistrationPanel::proposeTargets);
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] { refreshButtons(); });

@@ -12,6 +12,10 @@
 //    and the RMS, per-scan uncertainty, ICP figures and warnings are shown.
 //  - Exclusions (flagged observations, or one chosen), the HTML report and the CSV exports
 //    (core/registration/RegistrationReport.h).
+//  - Parameters: a form for each registration set (target_fit, sphere_proposals,
+//    network_adjustment, target_qa, icp), all read by picking, proposing and solving. The radius
+//    beside the target type is target_fit's sphere or disc radius, the same parameter. The sets
+//    are a SessionPart (parameters()): saved with the project and restored on opening.
 // Every edit (pick, re-pick, rename, delete, exclusion, solve) is one command on the undo stack.
 // Problems go to the panel's message line and to logMessage, never to a dialog. GUI thread only.
 #include "widgets/shell/PickCollection.h"
@@ -27,7 +31,6 @@
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -39,8 +42,10 @@ class QUndoStack;
 namespace scantag::widgets {
 
 class CorrespondenceModel;
+class ParameterForm;
 class PointCloudView;
 class ScanCollection;
+class SessionParameters;
 
 struct ProposalItem {
     std::string scan; // scan name
@@ -60,6 +65,7 @@ public:
     void setScanCount(int scans);
 
     PickCollection* collection() const { return picks_; }
+    SessionParameters* parameters() const { return params_; }
     CorrespondenceModel* correspondenceModel() const { return model_; }
 
     // --- scans
@@ -73,6 +79,7 @@ public:
     bool pickMode() const;
     void setTargetKind(TargetKind kind);
     TargetKind targetKind() const;
+    // target_fit.target_radius_m (the fits' and the proposals' sphere radius).
     void setSphereRadiusM(double radiusM);
     double sphereRadiusM() const;
     // The target the next pick is of: an existing id, or empty for a new one (T<n+1>).
@@ -127,6 +134,7 @@ private:
     void refreshGlyphs();
     void refreshButtons();
     void refreshProposals();
+    void refreshRadiusEditor(); // the radius of the chosen target type
     void showMessage(scantag::LogLevel level, const QString& text);
     void showSnap(bool ok, const QString& text);
     void push(PickCollection::State after, const QString& text);
@@ -140,6 +148,7 @@ private:
     PickCollection* picks_;
     CorrespondenceModel* model_;
     QUndoStack* ownStack_;
+    SessionParameters* params_;
     QPointer<QUndoStack> stack_;
     QPointer<ScanCollection> scans_;
     QPointer<PointCloudView> view_;
@@ -151,7 +160,8 @@ private:
     QComboBox* reference_ = nullptr;
     QListWidget* scanList_ = nullptr;
     QComboBox* kind_ = nullptr;
-    QDoubleSpinBox* radius_ = nullptr;
+    ParameterForm* radius_ = nullptr;
+    std::vector<ParameterForm*> forms_; // the Parameters tab, one per set
     QComboBox* next_ = nullptr;
     QPushButton* pick_ = nullptr;
     QPushButton* propose_ = nullptr;

@@ -1,11 +1,16 @@
 #include "widgets/panels/ScansPanel.h"
 
+#include "widgets/params/ParameterForm.h"
+#include "widgets/params/SessionParameters.h"
+
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -48,6 +53,39 @@ ScansPanel::ScansPanel(QWidget* parent)
         if (!rows.empty()) emit removeRequested(rows);
     });
     setScans({});
+}
+
+void ScansPanel::setImportParameters(SessionParameters* params) {
+    if (importOptions_ || !params || params->sets().empty()) return;
+    auto* toggle = new QToolButton(this);
+    toggle->setText(tr("Import options"));
+    toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    toggle->setArrowType(Qt::RightArrow);
+    toggle->setCheckable(true);
+    toggle->setAutoRaise(true);
+    toggle->setToolTip(tr("Parameters of the importers that have some; the next Open uses them"));
+    importOptions_ = new QWidget(this);
+    importOptions_->setObjectName(QStringLiteral("scansImportOptions"));
+    auto* box = new QVBoxLayout(importOptions_);
+    box->setContentsMargins(0, 0, 0, 0);
+    for (const ParameterSet& set : params->sets()) {
+        auto* group = new QGroupBox(QString::fromStdString(set.name()), importOptions_);
+        auto* form = new ParameterForm(group);
+        form->setObjectName(QStringLiteral("importParams_") + QString::fromStdString(set.name()));
+        form->setParameters(set);
+        (new QVBoxLayout(group))->addWidget(form);
+        box->addWidget(group);
+        connect(form, &ParameterForm::parameterChanged, params, [params, form] { params->set(form->parameters()); });
+        connect(params, &SessionParameters::restored, form, [params, form] { form->showValues(params->get(form->parameters().name())); });
+    }
+    importOptions_->hide();
+    connect(toggle, &QToolButton::toggled, this, [this, toggle](bool on) {
+        importOptions_->setVisible(on);
+        toggle->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+    });
+    auto* layout = static_cast<QVBoxLayout*>(this->layout());
+    layout->addWidget(toggle);
+    layout->addWidget(importOptions_);
 }
 
 namespace {

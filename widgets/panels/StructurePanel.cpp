@@ -6,6 +6,7 @@
 #include "widgets/panels/StructureEditBox.h"
 #include "widgets/panels/StructureListModel.h"
 #include "widgets/params/ParameterForm.h"
+#include "widgets/params/SessionParameters.h"
 #include "widgets/shell/ScanCollection.h"
 #include "widgets/shell/StructureCollection.h"
 #include "widgets/shell/TagCollection.h"
@@ -64,7 +65,8 @@ struct Detected {
 } // namespace
 
 StructurePanel::StructurePanel(QWidget* parent)
-    : QWidget(parent), structure_(new StructureCollection(this)), params_(structure::structureParameters()) {
+    : QWidget(parent), structure_(new StructureCollection(this)),
+      params_(new SessionParameters({structure::structureParameters()}, this)) {
     // Everything scrolls as one: in a dock shorter than the panel's minimum (the Scans dock above it
     // takes its share), Qt would otherwise lay the rows over each other.
     auto* outer = new QVBoxLayout(this);
@@ -99,7 +101,7 @@ StructurePanel::StructurePanel(QWidget* parent)
     layout->addWidget(progress_);
 
     form_ = new ParameterForm(this);
-    form_->setParameters(params_);
+    form_->setParameters(params_->get("structure"));
     auto* formScroll = new QScrollArea(this);
     formScroll->setWidget(form_);
     formScroll->setWidgetResizable(true);
@@ -143,7 +145,8 @@ StructurePanel::StructurePanel(QWidget* parent)
 
     connect(run_, &QPushButton::clicked, this, [this] { run(); });
     connect(cancel_, &QPushButton::clicked, this, &StructurePanel::cancel);
-    connect(form_, &ParameterForm::parameterChanged, this, [this] { params_ = form_->parameters(); });
+    connect(form_, &ParameterForm::parameterChanged, this, [this] { params_->set(form_->parameters()); });
+    connect(params_, &SessionParameters::restored, this, [this] { form_->setParameters(params_->get("structure")); });
     connect(list_->selectionModel(), &QItemSelectionModel::selectionChanged, this, &StructurePanel::onSelectionChanged);
     connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &StructurePanel::onSelectionChanged);
     // The list resets on every change; the selection survives it by id.
@@ -196,7 +199,7 @@ bool StructurePanel::run() {
     if (isRunning() || !runner_ || !stack_ || !scans_ || scans_->empty()) return false;
     std::vector<std::shared_ptr<const Scan>> scans = scans_->scans();
     std::vector<rfid::TagRecord> tags = tags_ ? tags_->tags() : std::vector<rfid::TagRecord>{};
-    const ParameterSet params = form_->parameters();
+    const ParameterSet params = params_->get("structure");
     progress_->setValue(0);
     started_ = false;
     message_->clear();

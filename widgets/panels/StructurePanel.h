@@ -31,6 +31,7 @@ namespace scantag::widgets {
 class OccupancyImageView;
 class ParameterForm;
 class ScanCollection;
+class SessionParameters;
 class StructureCollection;
 class StructureEditBox;
 class StructureListModel;
@@ -73,6 +74,8 @@ public:
 
     QString messageText() const;
     ParameterForm* parameterForm() const { return form_; }
+    // The "structure" set as the session holds it (a SessionPart: saved with the project).
+    SessionParameters* parameters() const { return params_; }
     QPushButton* runButton() const { return run_; }
     QPushButton* cancelButton() const { return cancel_; }
     QProgressBar* progressBar() const { return progress_; }
@@ -100,7 +103,7 @@ private:
     QPointer<ScanCollection> scans_;
     QPointer<TagCollection> tags_;
     StructureCollection* structure_;
-    ParameterSet params_;
+    SessionParameters* params_;
     ParameterForm* form_;
     QPushButton* run_;
     QPushButton* cancel_;

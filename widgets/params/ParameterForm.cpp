@@ -5,28 +5,46 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLineEdit>
+#include <QSignalBlocker>
 #include <QSpinBox>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace scantag::widgets {
 
 namespace {
-// Enough decimals to show the smallest meaningful step of the range, e.g. 0.001 m -> 3.
+// Enough decimals to show the smallest meaningful step of the range, e.g. 0.001 m -> 3, and the
+// default to two significant digits (a variance of 4e-6 rad^2 in a 0..10 range showed as 0.000).
 int decimalsFor(const ParamSpec& spec) {
     const double span = spec.max - spec.min;
     if (!(span > 0)) return 3;
-    const int d = int(std::ceil(-std::log10(span / 10000.0)));
-    return std::clamp(d, 0, 6);
+    int d = int(std::ceil(-std::log10(span / 10000.0)));
+    const auto* def = std::get_if<double>(&spec.defaultValue);
+    if (def && *def != 0) d = std::max(d, int(std::ceil(-std::log10(std::abs(*def)))) + 1);
+    return std::clamp(d, 0, 10);
 }
 } // namespace
 
 ParameterForm::ParameterForm(QWidget* parent) : QWidget(parent), layout_(new QFormLayout(this)) {}
 
-void ParameterForm::setParameters(const ParameterSet& set) {
+void ParameterForm::setParameters(const ParameterSet& set, const std::vector<std::string>& shown) {
     set_ = set;
+    shown_ = shown;
     rebuild();
+}
+
+void ParameterForm::showValues(const ParameterSet& set) {
+    set_ = set;
+    for (const auto& [name, editor] : editors_) {
+        const QSignalBlocker quiet(editor);
+        if (auto* box = qobject_cast<QCheckBox*>(editor)) box->setChecked(set_.getBool(name));
+        else if (auto* spin = qobject_cast<QSpinBox*>(editor)) spin->setValue(int(set_.getInt(name)));
+        else if (auto* real = qobject_cast<QDoubleSpinBox*>(editor)) real->setValue(set_.getDouble(name));
+        else if (auto* combo = qobject_cast<QComboBox*>(editor)) combo->setCurrentText(QString::fromStdString(set_.getString(name)));
+        else if (auto* line = qobject_cast<QLineEdit*>(editor)) line->setText(QString::fromStdString(set_.getString(name)));
+    }
 }
 
 QWidget* ParameterForm::editorFor(const QString& name) const {
@@ -43,6 +61,7 @@ void ParameterForm::rebuild() {
     while (layout_->rowCount() > 0) layout_->removeRow(0);
     editors_.clear();
     for (const ParamSpec& spec : set_.specs()) {
+        if (!shown_.empty() && std::find(shown_.begin(), shown_.end(), spec.name) == shown_.end()) continue;
         const std::string name = spec.name;
         QWidget* editor = nullptr;
         switch (spec.type) {

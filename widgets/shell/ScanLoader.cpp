@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <optional>
 #include <set>
 
@@ -116,10 +117,25 @@ void finishScans(std::vector<Scan>& scans, const FileJob& job, LoadedScans& out,
     }
 }
 
+// The set among `sets` that belongs to the importer that will read `file`, or nullptr (defaults).
+// The registry chooses by the first bytes, so this looks at them the same way.
+const ParameterSet* paramsFor(const fs::path& file, const io::ImporterRegistry& importers, const std::vector<ParameterSet>& sets) {
+    if (sets.empty()) return nullptr;
+    std::ifstream in(file, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    const io::Importer* imp = importers.choose(file, head);
+    if (!imp) return nullptr;
+    const std::string name = imp->parameters().name();
+    for (const auto& s : sets)
+        if (s.name() == name) return &s;
+    return nullptr;
+}
 } // namespace
 
 Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const io::ImporterRegistry& importers,
-                                   const TaskContext& ctx) {
+                                   const TaskContext& ctx, const std::vector<ParameterSet>& importParams) {
     const auto cancelled = [] { return makeError(ErrorCode::Cancelled, "open scans: cancelled"); };
     LoadedScans out;
     const std::vector<FileJob> jobs = planJobs(inputs, importers, out, ctx);
@@ -130,7 +146,7 @@ Result<LoadedScans> loadScanInputs(const std::vector<fs::path>& inputs, const io
         const TaskContext sub = ctx.sub(double(j) / double(jobs.size()), double(j + 1) / double(jobs.size()));
         Result<io::ReadOutcome> read = makeError(ErrorCode::Internal, job.file.string() + ": not read");
         try {
-            read = importers.readFile(job.file, sub);
+            read = importers.readFile(job.file, sub, paramsFor(job.file, importers, importParams));
         } catch (const std::exception& e) {
             read = makeError(ErrorCode::Internal, job.file.string() + ": reader threw: " + e.what());
         }

@@ -42,7 +42,9 @@ struct LoadedScans {
 };
 
 // `importers` must outlive the call (the application's registry lives for the whole run).
+// `importParams`: importer parameter sets (e.g. "rig-rotating-platform"); a file whose importer's
+// set has the same name is read with that set, every other file with its importer's defaults.
 Result<LoadedScans> loadScanInputs(const std::vector<std::filesystem::path>& inputs, const io::ImporterRegistry& importers,
-                                   const TaskContext& ctx);
+                                   const TaskContext& ctx, const std::vector<ParameterSet>& importParams = {});
 
 } // namespace scantag::widgets
