@@ -20,6 +20,7 @@ set(core_geometry_sources
 # --- params: typed parameter sets ---
 set(core_params_sources
   params/ParameterSet.cpp
+  params/ParamTable.cpp
 )
 # --- view: screen picking, colouring, level of detail, camera (no VTK) ---
 set(core_view_sources

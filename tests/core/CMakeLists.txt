@@ -98,3 +98,9 @@ add_test(NAME test_layers_catches_plants
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture -DLAYERS=${PROJECT_SOURCE_DIR}/docs/layers.txt
           -DEXPECT_VIOLATIONS=6 -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(test_layers test_layers_catches_plants PROPERTIES LABELS core)
+
+# --- parameters declared once (issue 16): every set's defaults, the derived structs, the drifts ---
+scantag_add_test(NAME test_core_params LABEL core
+  SOURCES test_params_declared.cpp test_params_drift.cpp test_param_table.cpp
+  LIBS scantag::core)
+target_compile_definitions(test_core_params PRIVATE SCANTAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
