@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <variant>
 
 namespace {
 
@@ -26,6 +28,15 @@ const scantag::model::Model& sampleModel() {
     return m;
 }
 
+template <std::size_t... I>
+void forEachTypeOf(std::index_sequence<I...>, const auto& f) {
+    (f(std::variant_alternative_t<I, scantag::model::Correction>::kType), ...);
+}
+
+void forEachType(const auto& f) {
+    forEachTypeOf(std::make_index_sequence<std::variant_size_v<scantag::model::Correction>>{}, f);
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -33,9 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     auto list = parseCorrectionsJson(text, "fuzz.json");
     if (!list) {
-        // The same bytes as one project record of each operation type.
-        for (const char* type : {"edit-opening", "split-wall", "merge-walls", "delete-wall", "delete-opening", "delete-molding"})
-            (void)fromRecord(type, text);
+        // The same bytes as one project record of each operation type: the types come from the
+        // variant, so an operation added there is fuzzed here without a second list.
+        forEachType([&](std::string_view type) { (void)fromRecord(type, text); });
         return 0;
     }
     const std::string written = toCorrectionsJson(*list);
